@@ -1,0 +1,5 @@
+#include "cli/common.hpp"
+
+namespace eros::cli {
+int bench_command(int, char**) { return 1; }
+}  // namespace eros::cli

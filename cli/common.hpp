@@ -1,0 +1,40 @@
+#pragma once
+// Shared pieces of the eros verbs: option groups, argument errors, JSON output.
+
+#include <stdexcept>
+#include <string>
+
+#include <cxxopts.hpp>
+#include <nlohmann/json.hpp>
+
+#include "engine/world.hpp"
+#include "robot_model/robot.hpp"
+#include "robot_model/robot_model.hpp"
+
+namespace eros::cli {
+
+/// Bad command-line input: printed with the verb's name, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Parses argv for one verb; rejects positional arguments. Returns false when --help was
+/// printed (the caller exits 0).
+bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out);
+
+/// --urdf, and the physics options shared by verbs that simulate.
+void add_model_options(cxxopts::Options& options);
+void add_physics_options(cxxopts::Options& options);
+robot_model::RobotModel load_model(const cxxopts::ParseResult& args);
+engine::WorldSettings world_settings(const cxxopts::ParseResult& args);
+robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);
+
+/// Writes one JSON object as one line on stdout and flushes.
+void print_json_line(const nlohmann::json& value);
+
+int model_command(int argc, char** argv);
+int stand_command(int argc, char** argv);
+int bench_command(int argc, char** argv);
+
+}  // namespace eros::cli

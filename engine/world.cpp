@@ -1,0 +1,107 @@
+#include "engine/world.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace eros::engine {
+
+std::string validate(const WorldSettings& s) {
+  std::ostringstream why;
+  if (!(std::isfinite(s.time_step_s) && s.time_step_s > 0 && s.time_step_s <= 0.05))
+    why << "time_step_s must be in (0, 0.05] s, got " << s.time_step_s;
+  else if (s.solver_iterations < 1 || s.solver_iterations > 1000)
+    why << "solver_iterations must be in [1, 1000], got " << s.solver_iterations;
+  else if (!(std::isfinite(s.gravity_mps2) && s.gravity_mps2 >= 0 && s.gravity_mps2 <= 100))
+    why << "gravity_mps2 must be in [0, 100], got " << s.gravity_mps2;
+  else if (!(std::isfinite(s.ground_friction) && s.ground_friction >= 0 && s.ground_friction <= 10))
+    why << "ground_friction must be in [0, 10], got " << s.ground_friction;
+  else if (s.collision_pool_size < 8 || s.collision_pool_size > 1 << 16)
+    why << "collision_pool_size must be in [8, 65536], got " << s.collision_pool_size;
+  return why.str();
+}
+
+World::World(const WorldSettings& settings) : settings_(settings) {
+  if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("world settings: " + why);
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = settings.collision_pool_size;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = settings.collision_pool_size;
+  collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
+  broadphase_ = std::make_unique<btDbvtBroadphase>();
+  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  dynamics_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                         collision_config_.get());
+  dynamics_->setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity_mps2)));
+  dynamics_->getSolverInfo().m_numIterations = settings.solver_iterations;
+
+  ground_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+  ground_ = std::make_unique<btCollisionObject>();
+  ground_->setCollisionShape(ground_shape_.get());
+  ground_->setFriction(static_cast<btScalar>(settings.ground_friction));
+  ground_->setRestitution(0);
+  dynamics_->addCollisionObject(ground_.get(), btBroadphaseProxy::StaticFilter,
+                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+}
+
+World::~World() {
+  // Remove in reverse order of dependency before the owners free anything.
+  for (auto& c : constraints_) dynamics_->removeMultiBodyConstraint(c.get());
+  for (auto& b : bodies_) dynamics_->removeMultiBody(b.get());
+  for (auto& c : colliders_) dynamics_->removeCollisionObject(c.get());
+  dynamics_->removeCollisionObject(ground_.get());
+}
+
+void World::step() {
+  const auto dt = static_cast<btScalar>(settings_.time_step_s);
+  dynamics_->stepSimulation(dt, 0, dt);  // exactly one fixed step
+  ++steps_;
+}
+
+btCollisionShape* World::own(std::unique_ptr<btCollisionShape> shape) {
+  shapes_.push_back(std::move(shape));
+  return shapes_.back().get();
+}
+
+btMultiBody* World::add_multibody(std::unique_ptr<btMultiBody> body) {
+  dynamics_->addMultiBody(body.get());
+  bodies_.push_back(std::move(body));
+  return bodies_.back().get();
+}
+
+btMultiBodyLinkCollider* World::add_collider(std::unique_ptr<btMultiBodyLinkCollider> collider, int group, int mask) {
+  dynamics_->addCollisionObject(collider.get(), group, mask);
+  colliders_.push_back(std::move(collider));
+  return colliders_.back().get();
+}
+
+btMultiBodyConstraint* World::add_constraint(std::unique_ptr<btMultiBodyConstraint> constraint) {
+  dynamics_->addMultiBodyConstraint(constraint.get());
+  constraints_.push_back(std::move(constraint));
+  return constraints_.back().get();
+}
+
+std::vector<GroundContact> World::ground_contacts(const btCollisionObject& body) const {
+  std::vector<GroundContact> out;
+  append_ground_contacts(body, out);
+  return out;
+}
+
+void World::append_ground_contacts(const btCollisionObject& body, std::vector<GroundContact>& out) const {
+  const double inv_dt = 1.0 / settings_.time_step_s;
+  const int manifolds = dispatcher_->getNumManifolds();
+  for (int m = 0; m < manifolds; ++m) {
+    const btPersistentManifold* manifold = dispatcher_->getManifoldByIndexInternal(m);
+    const bool body_is_a = manifold->getBody0() == &body && manifold->getBody1() == ground_.get();
+    const bool body_is_b = manifold->getBody1() == &body && manifold->getBody0() == ground_.get();
+    if (!body_is_a && !body_is_b) continue;
+    for (int p = 0; p < manifold->getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold->getContactPoint(p);
+      if (point.getDistance() > manifold->getContactProcessingThreshold()) continue;
+      out.push_back({body_is_a ? point.getPositionWorldOnA() : point.getPositionWorldOnB(),
+                     static_cast<double>(point.getAppliedImpulse()) * inv_dt});
+    }
+  }
+}
+
+}  // namespace eros::engine

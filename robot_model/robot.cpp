@@ -1,0 +1,270 @@
+#include "robot_model/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+
+namespace eros::robot_model {
+namespace {
+
+btVector3 bt(const Eigen::Vector3d& v) {
+  return btVector3(static_cast<btScalar>(v.x()), static_cast<btScalar>(v.y()), static_cast<btScalar>(v.z()));
+}
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btQuaternion bt_quaternion(const Eigen::Matrix3d& rotation) {
+  const Eigen::Quaterniond q(rotation);
+  return btQuaternion(static_cast<btScalar>(q.x()), static_cast<btScalar>(q.y()), static_cast<btScalar>(q.z()),
+                      static_cast<btScalar>(q.w()));
+}
+
+Eigen::Matrix3d eig_matrix(const btQuaternion& q) {
+  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()).toRotationMatrix();
+}
+
+constexpr double kBoxMargin_m = 0.001;  // Bullet's 0.04 m default exceeds a 0.01 m half-sole
+constexpr double kLinkFriction = 1.0;   // contact friction = this × ground friction
+
+// Collision shape of a link, placed relative to its centre of mass (Bullet's link frame).
+btCollisionShape* make_shape(engine::World& world, const Link& link) {
+  auto single = [&](const Shape& s) -> std::unique_ptr<btCollisionShape> {
+    if (s.kind == Shape::Kind::sphere) return std::make_unique<btSphereShape>(static_cast<btScalar>(s.sphere_radius_m));
+    auto box = std::make_unique<btBoxShape>(bt(s.box_size_m / 2));
+    box->setMargin(static_cast<btScalar>(kBoxMargin_m));  // keeps the outer size, see btBoxShape::setMargin
+    return box;
+  };
+  if (link.shapes.size() == 1 && (link.shapes[0].centre_m - link.com_m).norm() < 1e-12)
+    return world.own(single(link.shapes[0]));
+  auto compound = std::make_unique<btCompoundShape>(false, static_cast<int>(link.shapes.size()));
+  for (const Shape& s : link.shapes) {
+    btTransform local;
+    local.setIdentity();
+    local.setOrigin(bt(s.centre_m - link.com_m));
+    compound->addChildShape(local, world.own(single(s)));
+  }
+  return world.own(std::move(compound));
+}
+
+}  // namespace
+
+std::string to_string(ServoSettings::Mode mode) { return mode == ServoSettings::Mode::motor ? "motor" : "pd"; }
+
+std::string validate(const ServoSettings& s) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (s.mode == ServoSettings::Mode::motor && !(positive(s.motor_gain_per_s) && s.motor_gain_per_s <= 1e4))
+    return "motor_gain_per_s must be in (0, 1e4], got " + std::to_string(s.motor_gain_per_s);
+  if (s.mode == ServoSettings::Mode::pd && !positive(s.pd_kp_nm_per_rad))
+    return "pd_kp_nm_per_rad must be positive, got " + std::to_string(s.pd_kp_nm_per_rad);
+  if (s.mode == ServoSettings::Mode::pd && !(std::isfinite(s.pd_kd_nms_per_rad) && s.pd_kd_nms_per_rad >= 0))
+    return "pd_kd_nms_per_rad must be >= 0, got " + std::to_string(s.pd_kd_nms_per_rad);
+  return {};
+}
+
+Tilt tilt_of(const Eigen::Matrix3d& r) {
+  // R = Rz(yaw) Ry(pitch) Rx(roll): r(2,0) = -sin(pitch), r(2,1)/r(2,2) = tan(roll).
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  return {pitch, std::atan2(r(2, 1), r(2, 2)), std::atan2(r(1, 0), r(0, 0))};
+}
+
+Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings& servos, const Placement& placement)
+    : world_(world), model_(model), servos_(servos) {
+  if (const std::string why = validate(servos); !why.empty()) throw std::invalid_argument("servo settings: " + why);
+  const auto& links = model.links();
+  const auto& joints = model.joints();
+  const int n = static_cast<int>(joints.size());
+  std::vector<double> posture = placement.joint_angles_rad;
+  if (posture.empty()) posture.assign(joints.size(), 0.0);
+  if (static_cast<int>(posture.size()) != n)
+    throw std::invalid_argument("placement: expected " + std::to_string(n) + " joint angles, got " +
+                                std::to_string(posture.size()));
+  for (int j = 0; j < n; ++j) posture[j] = std::clamp(posture[j], joints[j].lower_rad, joints[j].upper_rad);
+
+  // Link index in Bullet: the base is -1, the child of joint j is link j.
+  std::vector<int> bullet_index(links.size(), -1);
+  for (int j = 0; j < n; ++j) bullet_index[joints[j].child_link] = j;
+
+  const Link& root = links[0];
+  auto body = std::make_unique<btMultiBody>(n, static_cast<btScalar>(root.mass_kg), bt(root.inertia_kgm2),
+                                            /*fixedBase=*/false, /*canSleep=*/false);
+  for (int j = 0; j < n; ++j) {
+    const Joint& joint = joints[j];
+    const Link& parent = links[joint.parent_link];
+    const Link& child = links[joint.child_link];
+    body->setupRevolute(j, static_cast<btScalar>(child.mass_kg), bt(child.inertia_kgm2),
+                        bullet_index[joint.parent_link], bt_quaternion(joint.origin.linear().transpose()),
+                        bt(joint.axis), bt(joint.origin.translation() - parent.com_m), bt(child.com_m),
+                        /*disableParentCollision=*/true);
+  }
+  body->finalizeMultiDof();
+  body->setLinearDamping(0);  // Bullet's defaults (0.04) would act as air drag on a 3 kg robot
+  body->setAngularDamping(0);
+  body->setUseGyroTerm(true);
+  body->setHasSelfCollision(false);  // see docs/robot.md: feet meet at their inner edges
+
+  // Base pose: the lowest point of the posture just above the ground.
+  const std::vector<Eigen::Isometry3d> poses = model.link_poses(posture);
+  double lowest = 1e9;
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    for (const Shape& s : links[l].shapes) {
+      if (s.kind == Shape::Kind::sphere) {
+        lowest = std::min(lowest, (poses[l] * s.centre_m).z() - s.sphere_radius_m);
+        continue;
+      }
+      for (int c = 0; c < 8; ++c) {
+        const Eigen::Vector3d sign((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
+        lowest = std::min(lowest, (poses[l] * (s.centre_m + sign.cwiseProduct(s.box_size_m / 2))).z());
+      }
+    }
+  }
+  const Eigen::Vector3d root_origin(placement.x_m, placement.y_m, placement.ground_clearance_m - lowest);
+  body->setBasePos(bt(root_origin + root.com_m));
+  body->setWorldToBaseRot(btQuaternion::getIdentity());
+  for (int j = 0; j < n; ++j) body->setJointPos(j, static_cast<btScalar>(posture[j]));
+
+  // Colliders: the ground is the only thing a robot part collides with.
+  const int group = btBroadphaseProxy::DefaultFilter;
+  const int mask = btBroadphaseProxy::StaticFilter;
+  std::vector<btMultiBodyLinkCollider*> colliders(links.size(), nullptr);
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    const int index = bullet_index[l];
+    auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), index);
+    collider->setCollisionShape(make_shape(world, links[l]));
+    collider->setFriction(static_cast<btScalar>(kLinkFriction));
+    collider->setRestitution(0);
+    btMultiBodyLinkCollider* added = world.add_collider(std::move(collider), group, mask);
+    if (index < 0)
+      body->setBaseCollider(added);
+    else
+      body->getLink(index).m_collider = added;
+    colliders[l] = added;
+  }
+  for (const SoleSensor& sensor : model.sole_sensors()) foot_colliders_.push_back(colliders[sensor.link]);
+
+  body_ = world.add_multibody(std::move(body));
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  body_->forwardKinematics(scratch_q, scratch_v);
+  body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+
+  if (servos_.mode == ServoSettings::Mode::motor) {
+    const double dt = world.settings().time_step_s;
+    for (int j = 0; j < n; ++j) {
+      auto motor = std::make_unique<btMultiBodyJointMotor>(body_, j, btScalar(0),
+                                                           static_cast<btScalar>(joints[j].max_torque_nm * dt));
+      motor->setRhsClamp(static_cast<btScalar>(joints[j].max_speed_rad_s));  // the servo's no-load speed
+      motors_.push_back(motor.get());
+      world.add_constraint(std::move(motor));
+    }
+  }
+  set_joint_targets(posture);
+}
+
+void Robot::set_joint_targets(const std::vector<double>& targets_rad) {
+  const auto& joints = model_.joints();
+  if (targets_rad.size() != joints.size())
+    throw std::invalid_argument("joint targets: expected " + std::to_string(joints.size()) + " values, got " +
+                                std::to_string(targets_rad.size()));
+  targets_.resize(joints.size());
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    targets_[j] = std::clamp(targets_rad[j], joints[j].lower_rad, joints[j].upper_rad);
+}
+
+void Robot::apply_servos() {
+  const auto& joints = model_.joints();
+  const double dt = world_.settings().time_step_s;
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const int link = static_cast<int>(j);
+    if (servos_.mode == ServoSettings::Mode::motor) {
+      // Bullet's motor asks for joint speed kp·error/dt + kd·(0 − speed) + speed; kd = 1 leaves gain·error.
+      motors_[j]->setPositionTarget(static_cast<btScalar>(targets_[j]), static_cast<btScalar>(servos_.motor_gain_per_s * dt));
+      motors_[j]->setVelocityTarget(0, 1);
+      continue;
+    }
+    const double angle = body_->getJointPos(link);
+    const double speed = body_->getJointVel(link);
+    double torque = servos_.pd_kp_nm_per_rad * (targets_[j] - angle) - servos_.pd_kd_nms_per_rad * speed;
+    // DC-motor torque-speed line: full stall torque when braking, less when driving at speed.
+    const double stall = joints[j].max_torque_nm;
+    const double available =
+        torque * speed > 0 ? stall * std::max(0.0, 1.0 - std::abs(speed) / joints[j].max_speed_rad_s) : stall;
+    torque = std::clamp(torque, -available, available);
+    body_->addJointTorque(link, static_cast<btScalar>(torque));
+  }
+}
+
+void Robot::after_step() {
+  const Eigen::Vector3d velocity = eig(body_->getBaseVel());
+  torso_acceleration_world_ = (velocity - previous_torso_velocity_) / world_.settings().time_step_s;
+  previous_torso_velocity_ = velocity;
+}
+
+Eigen::Matrix3d Robot::torso_world_from_body() const {
+  return eig_matrix(body_->getWorldToBaseRot().inverse());
+}
+
+SensorReadings Robot::read_sensors() const {
+  SensorReadings out;
+  read_sensors(out);
+  return out;
+}
+
+void Robot::read_sensors(SensorReadings& out) const {
+  const Eigen::Matrix3d world_from_body = torso_world_from_body();
+  const Tilt tilt = tilt_of(world_from_body);
+  out.torso_pitch_rad = tilt.pitch_rad;
+  out.torso_roll_rad = tilt.roll_rad;
+  out.torso_yaw_rad = tilt.yaw_rad;
+  out.torso_angular_velocity_rad_s = world_from_body.transpose() * eig(body_->getBaseOmega());
+  const Eigen::Vector3d gravity(0, 0, -world_.settings().gravity_mps2);
+  out.torso_acceleration_mps2 = world_from_body.transpose() * (torso_acceleration_world_ - gravity);
+  out.torso_position_m = eig(body_->getBasePos());
+  out.torso_velocity_mps = eig(body_->getBaseVel());
+
+  const int n = body_->getNumLinks();
+  out.joint_angle_rad.resize(n);
+  out.joint_velocity_rad_s.resize(n);
+  for (int j = 0; j < n; ++j) {
+    out.joint_angle_rad[j] = body_->getJointPos(j);
+    out.joint_velocity_rad_s[j] = body_->getJointVel(j);
+  }
+
+  // Sole corners: each contact's force is shared among the four corners of its sole by
+  // bilinear weights, which keeps the total force and the centre of pressure.
+  out.sole_force_n.fill(0);
+  const auto& sensors = model_.sole_sensors();
+  for (std::size_t first = 0; first + 4 <= sensors.size(); first += 4) {
+    const Link& foot = model_.links()[sensors[first].link];
+    const btTransform& com_to_world = foot_colliders_[first]->getWorldTransform();
+    // Sensors first..first+3: front-left, front-right, rear-right, rear-left.
+    const Eigen::Vector3d front_left = sensors[first].position_m - foot.com_m;
+    const Eigen::Vector3d rear_right = sensors[first + 2].position_m - foot.com_m;
+    contacts_scratch_.clear();
+    world_.append_ground_contacts(*foot_colliders_[first], contacts_scratch_);
+    for (const engine::GroundContact& contact : contacts_scratch_) {
+      const Eigen::Vector3d local = eig(com_to_world.invXform(contact.position_world));
+      const double u = std::clamp((local.x() - rear_right.x()) / (front_left.x() - rear_right.x()), 0.0, 1.0);
+      const double v = std::clamp((local.y() - rear_right.y()) / (front_left.y() - rear_right.y()), 0.0, 1.0);
+      out.sole_force_n[first + 0] += contact.normal_force_n * u * v;
+      out.sole_force_n[first + 1] += contact.normal_force_n * u * (1 - v);
+      out.sole_force_n[first + 2] += contact.normal_force_n * (1 - u) * (1 - v);
+      out.sole_force_n[first + 3] += contact.normal_force_n * (1 - u) * v;
+    }
+  }
+}
+
+void Robot::set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,
+                            const Eigen::Vector3d& linear_velocity_mps, const Eigen::Vector3d& angular_velocity_rad_s) {
+  body_->setBasePos(bt(com_position_m));
+  body_->setWorldToBaseRot(bt_quaternion(world_from_body.transpose()));
+  body_->setBaseVel(bt(linear_velocity_mps));
+  body_->setBaseOmega(bt(angular_velocity_rad_s));
+  previous_torso_velocity_ = linear_velocity_mps;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_v;
+  body_->forwardKinematics(scratch_q, scratch_v);
+  body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
+}
+
+}  // namespace eros::robot_model

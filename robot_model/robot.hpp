@@ -1,0 +1,99 @@
+#pragma once
+// One EROS robot built from a RobotModel into an engine::World: joint servos and sensors.
+// The Robot is a view on Bullet objects the World owns; it must not outlive its World.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/world.hpp"
+#include "robot_model/robot_model.hpp"
+
+class btMultiBodyJointMotor;
+
+namespace eros::robot_model {
+
+/// How joint targets become joint torques.
+struct ServoSettings {
+  enum class Mode { motor, pd };
+  /// motor: Bullet's implicit velocity motors (a constraint row per joint, stable at any step);
+  /// pd: explicit torques kp·error − kd·velocity (no constraint rows, needs a small step).
+  Mode mode = Mode::motor;
+  double motor_gain_per_s = 60;        ///< motor: commanded joint speed = gain × position error (1/s)
+  double pd_kp_nm_per_rad = 20;        ///< pd: stiffness (N·m/rad)
+  double pd_kd_nms_per_rad = 0.05;     ///< pd: damping (N·m·s/rad)
+};
+
+std::string to_string(ServoSettings::Mode mode);
+/// Returns an empty string when usable, else what is wrong.
+std::string validate(const ServoSettings& settings);
+
+/// Everything the robot senses, in SI units (READING.md §1).
+struct SensorReadings {
+  std::array<double, 8> sole_force_n{};  ///< normal force per sole corner, Sp_1..Sp_8 order
+  double torso_pitch_rad = 0;   ///< rotation about the lateral axis; > 0 leaning forward
+  double torso_roll_rad = 0;    ///< rotation about the forward axis; > 0 leaning to the robot's right
+  double torso_yaw_rad = 0;     ///< heading about the vertical
+  Eigen::Vector3d torso_angular_velocity_rad_s = Eigen::Vector3d::Zero();  ///< gyro, torso frame
+  Eigen::Vector3d torso_acceleration_mps2 = Eigen::Vector3d::Zero();  ///< accelerometer (specific force), torso frame
+  Eigen::Vector3d torso_position_m = Eigen::Vector3d::Zero();  ///< torso centre of mass, world frame
+  Eigen::Vector3d torso_velocity_mps = Eigen::Vector3d::Zero();  ///< torso centre of mass, world frame
+  std::vector<double> joint_angle_rad;     ///< per joint, RobotModel::joints() order
+  std::vector<double> joint_velocity_rad_s;
+};
+
+/// Where and how the robot starts.
+struct Placement {
+  std::vector<double> joint_angles_rad;  ///< empty = all zero
+  double x_m = 0, y_m = 0;               ///< torso position on the ground plane
+  double ground_clearance_m = 0.0005;    ///< lowest point of the robot above the ground
+};
+
+/// Pitch, roll and yaw of a world-from-body rotation, as R = Rz(yaw)·Ry(pitch)·Rx(roll).
+struct Tilt {
+  double pitch_rad, roll_rad, yaw_rad;
+};
+Tilt tilt_of(const Eigen::Matrix3d& world_from_body);
+
+class Robot {
+ public:
+  /// Builds the multibody into `world`. Throws std::invalid_argument on bad settings.
+  Robot(engine::World& world, const RobotModel& model, const ServoSettings& servos, const Placement& placement);
+
+  const RobotModel& model() const { return model_; }
+  btMultiBody& body() { return *body_; }
+  const btMultiBody& body() const { return *body_; }
+
+  /// Sets joint position targets (RobotModel::joints() order), clamped to the joint limits.
+  void set_joint_targets(const std::vector<double>& targets_rad);
+  const std::vector<double>& joint_targets() const { return targets_; }
+
+  /// Call before every World::step(): Bullet clears applied torques after each step.
+  void apply_servos();
+  /// Call after every World::step(): updates what the accelerometer needs.
+  void after_step();
+
+  SensorReadings read_sensors() const;
+  void read_sensors(SensorReadings& out) const;  ///< reuses out's storage
+  Eigen::Matrix3d torso_world_from_body() const;
+
+  /// Places the base at a pose and velocity directly (tests, perturbations).
+  void set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,
+                       const Eigen::Vector3d& linear_velocity_mps, const Eigen::Vector3d& angular_velocity_rad_s);
+
+ private:
+  engine::World& world_;
+  const RobotModel& model_;
+  ServoSettings servos_;
+  btMultiBody* body_ = nullptr;
+  std::vector<btMultiBodyJointMotor*> motors_;
+  std::vector<btMultiBodyLinkCollider*> foot_colliders_;  ///< per sole sensor
+  std::vector<double> targets_;
+  Eigen::Vector3d previous_torso_velocity_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d torso_acceleration_world_ = Eigen::Vector3d::Zero();
+  mutable std::vector<engine::GroundContact> contacts_scratch_;
+};
+
+}  // namespace eros::robot_model
