@@ -1,5 +1,78 @@
+#include <unistd.h>
+
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
 #include "cli/common.hpp"
+#include "evaluator/benchmark.hpp"
 
 namespace eros::cli {
-int bench_command(int, char**) { return 1; }
+namespace {
+
+nlohmann::json to_json(const evaluator::Stat& s) { return {{"median", s.median}, {"min", s.min}, {"max", s.max}}; }
+
+std::string cpu_model() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpuinfo, line))
+    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
+  return "unknown";
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+}  // namespace
+
+int bench_command(int argc, char** argv) {
+  cxxopts::Options options("eros bench", "Measure physics costs and print one JSON object (medians and ranges)");
+  const evaluator::BenchSettings defaults;
+  options.add_options()
+      ("repeats", "Repeats per figure", cxxopts::value<std::string>()->default_value(std::to_string(defaults.repeats)))
+      ("timed-seconds", "Simulated seconds timed per step-cost repeat",
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.timed_seconds)))
+      ("builds", "Worlds built and destroyed per build-cost repeat",
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.builds_per_repeat)));
+  add_model_options(options);
+  cxxopts::ParseResult args;
+  if (!parse_or_help(options, argc, argv, args)) return 0;
+  evaluator::BenchSettings settings;
+  settings.repeats = integer_option(args, "repeats");
+  settings.timed_seconds = number_option(args, "timed-seconds");
+  settings.builds_per_repeat = integer_option(args, "builds");
+  if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
+  const robot_model::RobotModel model = load_model(args);
+
+  const bool terminal = isatty(STDERR_FILENO);
+  const evaluator::BenchResult r = evaluator::run_benchmark(model, settings, [&](const std::string& what) {
+    if (terminal) std::cerr << "eros bench: " << what << '\n';
+  });
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& c : r.step_costs)
+    steps.push_back({{"servo", robot_model::to_string(c.servo)},
+                     {"physics_step_s", c.time_step_s},
+                     {"us_per_step", to_json(c.us_per_step)},
+                     {"steps_per_s", to_json(c.steps_per_s)},
+                     {"us_per_9s_episode_median", c.us_per_step.median * 9.0 / c.time_step_s},
+                     {"stood", c.stood}});
+  print_json_line({{"date_utc", utc_now()},
+                   {"cpu", cpu_model()},
+                   {"hardware_threads", std::thread::hardware_concurrency()},
+                   {"bullet_precision", evaluator::bullet_precision()},
+                   {"solver_iterations", settings.solver_iterations},
+                   {"repeats", r.repeats},
+                   {"standing_step_cost", steps},
+                   {"world_build_teardown_us", to_json(r.build_teardown_us)},
+                   {"bytes_per_world", to_json(r.bytes_per_world)}});
+  return 0;
+}
+
 }  // namespace eros::cli

@@ -1,6 +1,9 @@
 #include "cli/common.hpp"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 namespace eros::cli {
@@ -28,42 +31,59 @@ void add_model_options(cxxopts::Options& options) {
 void add_physics_options(cxxopts::Options& options) {
   const engine::WorldSettings world;
   options.add_options("Physics")
-      ("physics-step", "Physics time step (s)", cxxopts::value<double>()->default_value(std::to_string(world.time_step_s)))
+      ("physics-step", "Physics time step (s)", cxxopts::value<std::string>()->default_value(std::to_string(world.time_step_s)))
       ("solver-iterations", "Constraint solver iterations per step",
-       cxxopts::value<int>()->default_value(std::to_string(world.solver_iterations)))
+       cxxopts::value<std::string>()->default_value(std::to_string(world.solver_iterations)))
       ("friction", "Ground friction coefficient (contact friction = this x 1.0 of the soles)",
-       cxxopts::value<double>()->default_value(std::to_string(world.ground_friction)))
+       cxxopts::value<std::string>()->default_value(std::to_string(world.ground_friction)))
       ("servo", "Joint servos: motor (Bullet joint motors) or pd (explicit PD torques)",
        cxxopts::value<std::string>()->default_value("motor"));
 }
 
-namespace {
-template <typename T>
-T get(const cxxopts::ParseResult& args, const std::string& name) {
+std::string string_option(const cxxopts::ParseResult& args, const std::string& name) {
   try {
-    return args[name].as<T>();
+    return args[name].as<std::string>();
   } catch (const cxxopts::exceptions::exception& e) {
     throw UsageError("--" + name + ": " + e.what());
   }
 }
-}  // namespace
+
+double number_option(const cxxopts::ParseResult& args, const std::string& name) {
+  const std::string text = string_option(args, name);
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw UsageError("--" + name + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+int integer_option(const cxxopts::ParseResult& args, const std::string& name) {
+  const std::string text = string_option(args, name);
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || value < INT_MIN || value > INT_MAX)
+    throw UsageError("--" + name + ": '" + text + "' is not an integer");
+  return static_cast<int>(value);
+}
 
 robot_model::RobotModel load_model(const cxxopts::ParseResult& args) {
-  return robot_model::load_robot_model(get<std::string>(args, "urdf"));
+  return robot_model::load_robot_model(string_option(args, "urdf"));
 }
 
 engine::WorldSettings world_settings(const cxxopts::ParseResult& args) {
   engine::WorldSettings world;
-  world.time_step_s = get<double>(args, "physics-step");
-  world.solver_iterations = get<int>(args, "solver-iterations");
-  world.ground_friction = get<double>(args, "friction");
-  if (const std::string why = engine::validate(world); !why.empty()) throw UsageError(why);
+  world.time_step_s = number_option(args, "physics-step");
+  world.solver_iterations = integer_option(args, "solver-iterations");
+  world.ground_friction = number_option(args, "friction");
+  if (const std::string why = engine::validate(world); !why.empty()) throw UsageError("--physics-step/--solver-iterations/--friction: " + why);
   return world;
 }
 
 robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args) {
   robot_model::ServoSettings servos;
-  const std::string mode = get<std::string>(args, "servo");
+  const std::string mode = string_option(args, "servo");
   if (mode == "motor")
     servos.mode = robot_model::ServoSettings::Mode::motor;
   else if (mode == "pd")

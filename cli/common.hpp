@@ -30,6 +30,12 @@ robot_model::RobotModel load_model(const cxxopts::ParseResult& args);
 engine::WorldSettings world_settings(const cxxopts::ParseResult& args);
 robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);
 
+/// The value of a numeric option, parsed strictly: a finite number, nothing after it.
+/// Options are declared as strings so that the error can name the option.
+double number_option(const cxxopts::ParseResult& args, const std::string& name);
+int integer_option(const cxxopts::ParseResult& args, const std::string& name);
+std::string string_option(const cxxopts::ParseResult& args, const std::string& name);
+
 /// Writes one JSON object as one line on stdout and flushes.
 void print_json_line(const nlohmann::json& value);
 

@@ -7,18 +7,14 @@ namespace eros::cli {
 
 int stand_command(int argc, char** argv) {
   cxxopts::Options options("eros stand", "Hold the standing posture and print one JSON object");
-  options.add_options()("seconds", "Simulated time (s)", cxxopts::value<double>()->default_value("10"));
+  options.add_options()("seconds", "Simulated time (s)", cxxopts::value<std::string>()->default_value("10"));
   add_model_options(options);
   add_physics_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
   evaluator::StandSettings settings;
-  try {
-    settings.seconds = args["seconds"].as<double>();
-  } catch (const cxxopts::exceptions::exception& e) {
-    throw UsageError(std::string("--seconds: ") + e.what());
-  }
+  settings.seconds = number_option(args, "seconds");
   settings.world = world_settings(args);
   settings.servos = servo_settings(args);
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);

@@ -1,0 +1,136 @@
+#include "evaluator/benchmark.hpp"
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+#include "evaluator/fall.hpp"
+#include "robot_model/posture.hpp"
+
+namespace eros::evaluator {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double microseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+struct StandingRobot {
+  engine::World world;
+  robot_model::Robot robot;
+  StandingRobot(const robot_model::RobotModel& model, const engine::WorldSettings& w, const robot_model::ServoSettings& s)
+      : world(w), robot(world, model, s, placement(model)) {}
+  static robot_model::Placement placement(const robot_model::RobotModel& model) {
+    robot_model::Placement p;
+    p.joint_angles_rad = robot_model::standing_posture(model);
+    return p;
+  }
+  void step(long long steps) {
+    for (long long i = 0; i < steps; ++i) {
+      robot.apply_servos();
+      world.step();
+      robot.after_step();
+    }
+  }
+};
+
+}  // namespace
+
+std::string validate(const BenchSettings& s) {
+  if (s.repeats < 1 || s.repeats > 1000) return "repeats must be in [1, 1000], got " + std::to_string(s.repeats);
+  if (!(s.timed_seconds > 0 && s.timed_seconds <= 600)) return "timed_seconds must be in (0, 600]";
+  if (!(s.settle_seconds >= 0 && s.settle_seconds <= 60)) return "settle_seconds must be in [0, 60]";
+  if (s.builds_per_repeat < 1 || s.builds_per_repeat > 100000) return "builds_per_repeat must be in [1, 100000]";
+  if (s.time_steps_s.empty()) return "time_steps_s must not be empty";
+  for (double dt : s.time_steps_s) {
+    engine::WorldSettings w;
+    w.time_step_s = dt;
+    if (std::string why = engine::validate(w); !why.empty()) return why;
+  }
+  return {};
+}
+
+Stat stat_of(std::vector<double> samples) {
+  if (samples.empty()) throw std::invalid_argument("stat_of: no samples");
+  std::sort(samples.begin(), samples.end());
+  const std::size_t n = samples.size();
+  const double median = n % 2 ? samples[n / 2] : (samples[n / 2 - 1] + samples[n / 2]) / 2;
+  return {median, samples.front(), samples.back()};
+}
+
+BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSettings& settings,
+                          const std::function<void(const std::string&)>& progress) {
+  if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("bench settings: " + why);
+  auto tell = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
+  BenchResult result;
+  result.repeats = settings.repeats;
+  const FallCriteria fall;
+
+  for (const auto mode : {robot_model::ServoSettings::Mode::motor, robot_model::ServoSettings::Mode::pd}) {
+    for (const double dt : settings.time_steps_s) {
+      tell("step cost: " + robot_model::to_string(mode) + " servos, " + std::to_string(dt) + " s step");
+      engine::WorldSettings w;
+      w.time_step_s = dt;
+      w.solver_iterations = settings.solver_iterations;
+      robot_model::ServoSettings s;
+      s.mode = mode;
+      StepCost cost;
+      cost.servo = mode;
+      cost.time_step_s = dt;
+      std::vector<double> us;
+      for (int r = 0; r < settings.repeats; ++r) {
+        StandingRobot standing(model, w, s);
+        const double start_height = standing.robot.read_sensors().torso_position_m.z();
+        standing.step(std::llround(settings.settle_seconds / dt));
+        const long long steps = std::max(1LL, std::llround(settings.timed_seconds / dt));
+        const auto start = Clock::now();
+        standing.step(steps);
+        us.push_back(microseconds_since(start) / static_cast<double>(steps));
+        const auto sensors = standing.robot.read_sensors();
+        if (!sensors.torso_position_m.allFinite() ||
+            has_fallen(fall, sensors.torso_position_m.z(), start_height, sensors.torso_pitch_rad, sensors.torso_roll_rad))
+          cost.stood = false;
+      }
+      cost.us_per_step = stat_of(us);
+      std::vector<double> rates;
+      for (double u : us) rates.push_back(1e6 / u);
+      cost.steps_per_s = stat_of(rates);
+      result.step_costs.push_back(cost);
+    }
+  }
+
+  tell("world build + teardown");
+  const engine::WorldSettings default_world;
+  const robot_model::ServoSettings default_servos;
+  std::vector<double> build_us, bytes;
+  for (int r = 0; r < settings.repeats; ++r) {
+    const auto start = Clock::now();
+    for (int b = 0; b < settings.builds_per_repeat; ++b) StandingRobot standing(model, default_world, default_servos);
+    build_us.push_back(microseconds_since(start) / settings.builds_per_repeat);
+
+    const std::size_t before = mallinfo2().uordblks;
+    auto standing = std::make_unique<StandingRobot>(model, default_world, default_servos);
+    standing->step(10);  // contact manifolds and solver buffers exist once stepping starts
+    bytes.push_back(static_cast<double>(mallinfo2().uordblks) - static_cast<double>(before));
+  }
+  result.build_teardown_us = stat_of(build_us);
+  result.bytes_per_world = stat_of(bytes);
+  return result;
+}
+
+std::string bullet_precision() {
+#ifdef BT_USE_DOUBLE_PRECISION
+  return "double";
+#else
+  return "float";
+#endif
+}
+
+}  // namespace eros::evaluator

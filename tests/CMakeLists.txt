@@ -1,1 +1,16 @@
-
+add_executable(eros_tests
+  engine/world_test.cpp
+  robot_model/robot_model_test.cpp
+  robot_model/joint_map_test.cpp
+  robot_model/robot_test.cpp
+  evaluator/stand_test.cpp
+  evaluator/benchmark_test.cpp
+  cli/cli_test.cpp)
+target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(eros_tests PRIVATE eros_evaluator Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
+target_compile_definitions(eros_tests PRIVATE
+  EROS_BINARY="$<TARGET_FILE:eros>"
+  EROS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+add_dependencies(eros_tests eros)
+include(Catch)
+catch_discover_tests(eros_tests)

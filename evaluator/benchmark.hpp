@@ -1,0 +1,52 @@
+#pragma once
+// Physics cost measurements behind `eros bench`: step cost of the standing robot per servo
+// mode and time step, world build + teardown cost, and memory per world.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/world.hpp"
+#include "robot_model/robot.hpp"
+
+namespace eros::evaluator {
+
+struct BenchSettings {
+  int repeats = 5;                      ///< each figure is the median over this many repeats
+  double timed_seconds = 2.0;           ///< simulated time stepped per step-cost repeat (s)
+  double settle_seconds = 0.5;          ///< stepped untimed first, so the timing sees a settled stance
+  int builds_per_repeat = 200;          ///< worlds built and torn down per build-cost repeat
+  std::vector<double> time_steps_s = {0.001, 1.0 / 240};
+  int solver_iterations = 10;
+};
+
+std::string validate(const BenchSettings& settings);
+
+struct Stat {
+  double median = 0, min = 0, max = 0;
+};
+Stat stat_of(std::vector<double> samples);  ///< throws std::invalid_argument when empty
+
+struct StepCost {
+  robot_model::ServoSettings::Mode servo = robot_model::ServoSettings::Mode::motor;
+  double time_step_s = 0;
+  Stat us_per_step;
+  Stat steps_per_s;
+  bool stood = true;  ///< the robot was still standing at the end of every repeat
+};
+
+struct BenchResult {
+  std::vector<StepCost> step_costs;
+  Stat build_teardown_us;   ///< one World + Robot built and destroyed
+  Stat bytes_per_world;     ///< heap held by one World + Robot (glibc mallinfo2)
+  int repeats = 0;
+};
+
+/// `progress` (may be empty) is told what is being measured, for a terminal.
+BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSettings& settings,
+                          const std::function<void(const std::string&)>& progress = {});
+
+/// "float" or "double": the Bullet build this binary links.
+std::string bullet_precision();
+
+}  // namespace eros::evaluator
