@@ -20,7 +20,7 @@ struct WorldSettings {
   int solver_iterations = 10;       ///< sequential-impulse iterations per step
   double gravity_mps2 = 9.81;       ///< magnitude, pointing to -z (m/s^2)
   double ground_friction = 1.0;     ///< ground's friction coefficient; a contact's is the product with the body's
-  int collision_pool_size = 64;     ///< persistent-manifold and algorithm pools: small pools keep a world light
+  int collision_pool_size = 32;     ///< persistent-manifold and algorithm pools: small pools keep a world light
 };
 
 /// Returns an empty string when the settings are usable, else what is wrong with them.

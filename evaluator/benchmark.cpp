@@ -1,6 +1,9 @@
 #include "evaluator/benchmark.hpp"
 
 #include <malloc.h>
+#if defined(__SANITIZE_ADDRESS__)
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();  // libasan's allocator statistics
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +21,15 @@ using Clock = std::chrono::steady_clock;
 
 double microseconds_since(Clock::time_point start) {
   return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+// Heap bytes in use; AddressSanitizer replaces malloc, so ask it instead of glibc.
+double heap_bytes_in_use() {
+#if defined(__SANITIZE_ADDRESS__)
+  return static_cast<double>(__sanitizer_get_current_allocated_bytes());
+#else
+  return static_cast<double>(mallinfo2().uordblks);
+#endif
 }
 
 struct StandingRobot {
@@ -115,10 +127,10 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
     for (int b = 0; b < settings.builds_per_repeat; ++b) StandingRobot standing(model, default_world, default_servos);
     build_us.push_back(microseconds_since(start) / settings.builds_per_repeat);
 
-    const std::size_t before = mallinfo2().uordblks;
+    const double before = heap_bytes_in_use();
     auto standing = std::make_unique<StandingRobot>(model, default_world, default_servos);
     standing->step(10);  // contact manifolds and solver buffers exist once stepping starts
-    bytes.push_back(static_cast<double>(mallinfo2().uordblks) - static_cast<double>(before));
+    bytes.push_back(heap_bytes_in_use() - before);
   }
   result.build_teardown_us = stat_of(build_us);
   result.bytes_per_world = stat_of(bytes);

@@ -38,7 +38,7 @@ struct StepCost {
 struct BenchResult {
   std::vector<StepCost> step_costs;
   Stat build_teardown_us;   ///< one World + Robot built and destroyed
-  Stat bytes_per_world;     ///< heap held by one World + Robot (glibc mallinfo2)
+  Stat bytes_per_world;     ///< heap held by one World + Robot after 10 steps
   int repeats = 0;
 };
 

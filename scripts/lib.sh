@@ -1,0 +1,28 @@
+# Shared by run.sh, test.sh and bench.sh: install what the build needs, configure, build.
+# Sourced, not run.
+
+EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-dev nlohmann-json3-dev
+               catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib)
+
+# Installs the Debian packages that are missing (apt-get; sudo when not root).
+eros_install_packages() {
+  local missing=()
+  for p in "${EROS_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "eros: installing ${missing[*]}" >&2
+  local sudo=()
+  [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+  "${sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+# eros_build DIR [cmake options...]: configures (once) and builds into DIR.
+eros_build() {
+  local dir="$1"
+  shift
+  cmake -S "$EROS_ROOT" -B "$dir" "$@" >/dev/null
+  cmake --build "$dir" -j "$(nproc)"
+}
