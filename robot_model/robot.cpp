@@ -104,20 +104,7 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
   body->setHasSelfCollision(false);  // see docs/robot.md: feet meet at their inner edges
 
   // Base pose: the lowest point of the posture just above the ground.
-  const std::vector<Eigen::Isometry3d> poses = model.link_poses(posture);
-  double lowest = 1e9;
-  for (std::size_t l = 0; l < links.size(); ++l) {
-    for (const Shape& s : links[l].shapes) {
-      if (s.kind == Shape::Kind::sphere) {
-        lowest = std::min(lowest, (poses[l] * s.centre_m).z() - s.sphere_radius_m);
-        continue;
-      }
-      for (int c = 0; c < 8; ++c) {
-        const Eigen::Vector3d sign((c & 1) ? 1 : -1, (c & 2) ? 1 : -1, (c & 4) ? 1 : -1);
-        lowest = std::min(lowest, (poses[l] * (s.centre_m + sign.cwiseProduct(s.box_size_m / 2))).z());
-      }
-    }
-  }
+  const double lowest = model.vertical_extent(posture).bottom_m;
   const Eigen::Vector3d root_origin(placement.x_m, placement.y_m, placement.ground_clearance_m - lowest);
   body->setBasePos(bt(root_origin + root.com_m));
   body->setWorldToBaseRot(btQuaternion::getIdentity());

@@ -197,26 +197,33 @@ std::vector<Eigen::Isometry3d> RobotModel::link_poses(const std::vector<double>&
   return poses;
 }
 
-double RobotModel::standing_height_m() const {
-  const std::vector<Eigen::Isometry3d> poses = link_poses(std::vector<double>(joints_.size(), 0.0));
-  double top = -1e9, bottom = 1e9;
+RobotModel::VerticalExtent RobotModel::vertical_extent(const std::vector<double>& joint_angles_rad) const {
+  const std::vector<Eigen::Isometry3d> poses = link_poses(joint_angles_rad);
+  VerticalExtent extent{1e9, -1e9};
+  auto include = [&](double z) {
+    extent.bottom_m = std::min(extent.bottom_m, z);
+    extent.top_m = std::max(extent.top_m, z);
+  };
   for (std::size_t l = 0; l < links_.size(); ++l) {
     for (const Shape& shape : links_[l].shapes) {
       if (shape.kind == Shape::Kind::sphere) {
         const double z = (poses[l] * shape.centre_m).z();
-        top = std::max(top, z + shape.sphere_radius_m);
-        bottom = std::min(bottom, z - shape.sphere_radius_m);
+        include(z - shape.sphere_radius_m);
+        include(z + shape.sphere_radius_m);
         continue;
       }
       for (int corner = 0; corner < 8; ++corner) {
         const Eigen::Vector3d sign((corner & 1) ? 1 : -1, (corner & 2) ? 1 : -1, (corner & 4) ? 1 : -1);
-        const double z = (poses[l] * (shape.centre_m + sign.cwiseProduct(shape.box_size_m / 2))).z();
-        top = std::max(top, z);
-        bottom = std::min(bottom, z);
+        include((poses[l] * (shape.centre_m + sign.cwiseProduct(shape.box_size_m / 2))).z());
       }
     }
   }
-  return top - bottom;
+  return extent;
+}
+
+double RobotModel::standing_height_m() const {
+  const VerticalExtent extent = vertical_extent(std::vector<double>(joints_.size(), 0.0));
+  return extent.top_m - extent.bottom_m;
 }
 
 int RobotModel::joint_index(const std::string& joint_name) const {

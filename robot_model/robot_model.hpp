@@ -68,6 +68,11 @@ class RobotModel {
   double total_mass_kg() const;
   /// Top of the highest shape minus bottom of the lowest, all joints at 0 (m).
   double standing_height_m() const;
+  /// Lowest and highest point of all collision shapes in the root frame (m), at these angles.
+  struct VerticalExtent {
+    double bottom_m, top_m;
+  };
+  VerticalExtent vertical_extent(const std::vector<double>& joint_angles_rad) const;
   /// Link frames in the root frame with every joint at the given angles (size = joints()).
   std::vector<Eigen::Isometry3d> link_poses(const std::vector<double>& joint_angles_rad) const;
 
