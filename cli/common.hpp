@@ -42,5 +42,6 @@ void print_json_line(const nlohmann::json& value);
 int model_command(int argc, char** argv);
 int stand_command(int argc, char** argv);
 int bench_command(int argc, char** argv);
+int eval_command(int argc, char** argv);
 
 }  // namespace eros::cli

@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "usage: eros VERB [options]     (eros VERB --help for a verb's options)\n"
     "\n"
     "verbs:\n"
+    "  eval     run one walking episode of a genome (S1..S7) and print its fitness and walk\n"
     "  model    print the robot model (mass, height, joints, sole sensors) as JSON\n"
     "  stand    hold the standing posture for a while and report balance and sole forces\n"
     "  bench    measure the physics: step cost, world build cost, memory per world\n";
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   try {
     if (verb == "model") return eros::cli::model_command(argc - 1, argv + 1);
     if (verb == "stand") return eros::cli::stand_command(argc - 1, argv + 1);
+    if (verb == "eval") return eros::cli::eval_command(argc - 1, argv + 1);
     if (verb == "bench") return eros::cli::bench_command(argc - 1, argv + 1);
     std::cerr << "eros: unknown verb '" << verb << "'\n\n" << kUsage;
     return 2;

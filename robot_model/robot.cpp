@@ -128,6 +128,7 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
     colliders[l] = added;
   }
   for (const SoleSensor& sensor : model.sole_sensors()) foot_colliders_.push_back(colliders[sensor.link]);
+  colliders_ = colliders;
 
   body_ = world.add_multibody(std::move(body));
   btAlignedObjectArray<btQuaternion> scratch_q;
@@ -239,6 +240,13 @@ void Robot::read_sensors(SensorReadings& out) const {
       out.sole_force_n[first + 3] += contact.normal_force_n * (1 - u) * v;
     }
   }
+}
+
+std::vector<Eigen::Vector3d> Robot::link_origins_world() const {
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t l = 0; l < colliders_.size(); ++l)
+    out.push_back(eig(colliders_[l]->getWorldTransform() * bt(-model_.links()[l].com_m)));
+  return out;
 }
 
 void Robot::set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,

@@ -79,6 +79,9 @@ class Robot {
   void read_sensors(SensorReadings& out) const;  ///< reuses out's storage
   Eigen::Matrix3d torso_world_from_body() const;
 
+  /// Origin of each link frame (RobotModel::links() order) in the world (m): for pictures.
+  std::vector<Eigen::Vector3d> link_origins_world() const;
+
   /// Places the base at a pose and velocity directly (tests, perturbations).
   void set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,
                        const Eigen::Vector3d& linear_velocity_mps, const Eigen::Vector3d& angular_velocity_rad_s);
@@ -89,6 +92,7 @@ class Robot {
   ServoSettings servos_;
   btMultiBody* body_ = nullptr;
   std::vector<btMultiBodyJointMotor*> motors_;
+  std::vector<btMultiBodyLinkCollider*> colliders_;       ///< per model link
   std::vector<btMultiBodyLinkCollider*> foot_colliders_;  ///< per sole sensor
   std::vector<double> targets_;
   Eigen::Vector3d previous_torso_velocity_ = Eigen::Vector3d::Zero();

@@ -1,0 +1,116 @@
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "cli/common.hpp"
+#include "evaluator/episode.hpp"
+
+namespace eros::cli {
+namespace {
+
+std::vector<double> parse_genome(const std::string& text) {
+  std::vector<double> genes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size())
+      throw UsageError("--genome: gene S" + std::to_string(genes.size() + 1) + " ('" + item + "') is not a number");
+    genes.push_back(value);
+  }
+  return genes;
+}
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+}  // namespace
+
+nlohmann::json episode_json(const evaluator::EpisodeResult& r) {
+  const evaluator::Fitness& f = r.fitness;
+  return {{"genome", r.genome},
+          {"fitness",
+           {{"total", f.total},
+            {"tilt_pitch", f.tilt_pitch},
+            {"tilt_roll", f.tilt_roll},
+            {"velocity_shortfall", f.velocity_shortfall},
+            {"heading_change", f.heading_change},
+            {"fall_penalty", f.fall_penalty}}},
+          {"mean_velocity_mps", r.mean_velocity_mps},
+          {"distance_m", r.distance_m},
+          {"lateral_drift_m", r.lateral_drift_m},
+          {"fell", r.fell},
+          {"fall_time_s", r.fall_time_s ? nlohmann::json(*r.fall_time_s) : nlohmann::json(nullptr)},
+          {"valid", r.valid},
+          {"reason", r.reason},
+          {"sim_seconds", r.sim_seconds}};
+}
+
+int eval_command(int argc, char** argv) {
+  cxxopts::Options options("eros eval", "Run one walking episode and print one JSON line");
+  options.add_options()
+      ("genome", "S1..S7, comma-separated (default: the project's default walking genome)", cxxopts::value<std::string>())
+      ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
+      ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>());
+  add_model_options(options);
+  add_physics_options(options);
+  cxxopts::ParseResult args;
+  if (!parse_or_help(options, argc, argv, args)) return 0;
+
+  evaluator::EpisodeSettings settings;
+  settings.seconds = number_option(args, "seconds");
+  settings.world = world_settings(args);
+  settings.servos = servo_settings(args);
+  if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
+  robot_model::Genome genome = evaluator::default_genome();
+  if (args.count("genome")) {
+    const std::vector<double> genes = parse_genome(string_option(args, "genome"));
+    if (const std::string why = evaluator::validate_genome(genes, settings.genes); !why.empty())
+      throw UsageError("--genome: " + why);
+    std::copy(genes.begin(), genes.end(), genome.begin());
+  }
+  const robot_model::RobotModel model = load_model(args);
+
+  std::ofstream trace_file;
+  evaluator::TraceSink trace;
+  if (args.count("trace")) {
+    const std::string path = string_option(args, "trace");
+    trace_file.open(path);
+    if (!trace_file) throw UsageError("--trace: cannot write '" + path + "'");
+    nlohmann::json joints = nlohmann::json::array(), links = nlohmann::json::array();
+    for (const auto& j : model.joints())
+      joints.push_back({{"name", j.name}, {"table1_index", j.table1_index ? nlohmann::json(*j.table1_index) : nlohmann::json(nullptr)}});
+    for (const auto& l : model.links()) links.push_back(l.name);
+    trace_file << nlohmann::json({{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
+                                  {"physics_step_s", settings.world.time_step_s}})
+                      .dump()
+               << '\n';
+    trace = [&](const evaluator::TickTrace& t) {
+      nlohmann::json theta = nlohmann::json::array();
+      for (int n = 1; n <= robot_model::kCpgJoints; ++n) theta.push_back(t.cpg.joint_signal(n));
+      const auto& s = t.sensors;
+      trace_file << nlohmann::json({{"t", t.time_s},
+                                    {"torso_position_m", vec(s.torso_position_m)},
+                                    {"torso_pitch_rad", s.torso_pitch_rad},
+                                    {"torso_roll_rad", s.torso_roll_rad},
+                                    {"torso_yaw_rad", s.torso_yaw_rad},
+                                    {"angular_velocity_rad_s", vec(s.torso_angular_velocity_rad_s)},
+                                    {"sole_force_n", s.sole_force_n},
+                                    {"theta", theta},
+                                    {"target_rad", t.targets_rad},
+                                    {"angle_rad", s.joint_angle_rad}})
+                        .dump()
+                 << '\n';
+    };
+  }
+
+  const auto start = std::chrono::steady_clock::now();
+  const evaluator::EpisodeResult r = evaluator::run_episode(model, genome, settings, trace);
+  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json out = episode_json(r);
+  out["wall_ms"] = wall_ms;
+  print_json_line(out);
+  return 0;
+}
+
+}  // namespace eros::cli

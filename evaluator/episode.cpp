@@ -1,0 +1,116 @@
+#include "evaluator/episode.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace eros::evaluator {
+
+std::string validate(const EpisodeSettings& s) {
+  if (!(std::isfinite(s.seconds) && s.seconds > 0 && s.seconds <= 3600))
+    return "seconds must be in (0, 3600], got " + std::to_string(s.seconds);
+  if (std::string why = engine::validate(s.world); !why.empty()) return why;
+  if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
+  if (std::string why = robot_model::validate(s.walking); !why.empty()) return why;
+  if (std::string why = validate(s.fitness); !why.empty()) return why;
+  if (std::string why = validate(s.fall); !why.empty()) return why;
+  if (!(std::isfinite(s.genes.min) && std::isfinite(s.genes.max) && 0 <= s.genes.min && s.genes.min < s.genes.max))
+    return "gene range must satisfy 0 <= h_min < h_max";
+  if (s.physics_steps_per_control_tick < 1 || s.physics_steps_per_control_tick > 1000)
+    return "physics_steps_per_control_tick must be in [1, 1000]";
+  return {};
+}
+
+std::string validate_genome(const std::vector<double>& genome, const GeneRange& genes) {
+  std::ostringstream why;
+  if (genome.size() != robot_model::kWeightGroups) {
+    why << "genome must have " << robot_model::kWeightGroups << " genes (S1..S7), got " << genome.size();
+    return why.str();
+  }
+  for (std::size_t i = 0; i < genome.size(); ++i) {
+    if (!std::isfinite(genome[i])) {
+      why << "gene S" << i + 1 << " is not a finite number";
+      return why.str();
+    }
+    if (genome[i] < genes.min || genome[i] > genes.max) {
+      why << "gene S" << i + 1 << " = " << genome[i] << " is outside [h_min, h_max] = [" << genes.min << ", "
+          << genes.max << "]";
+      return why.str();
+    }
+  }
+  return {};
+}
+
+robot_model::Genome default_genome() { return robot_model::kPaperBestGenome; }
+
+EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_model::Genome& genome,
+                          const EpisodeSettings& settings, const TraceSink& trace) {
+  if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("episode settings: " + why);
+  if (const std::string why = validate_genome({genome.begin(), genome.end()}, settings.genes); !why.empty())
+    throw std::invalid_argument(why);
+
+  const robot_model::MatsuokaNetwork network = robot_model::MatsuokaNetwork::eros(settings.walking.oscillator);
+  const robot_model::WalkingController controller(model, settings.walking);
+  robot_model::MatsuokaState cpg(network, genome);
+
+  engine::World world(settings.world);
+  robot_model::Placement placement;
+  placement.joint_angles_rad = controller.initial_posture();
+  robot_model::Robot robot(world, model, settings.servos, placement);
+
+  const int substeps = settings.physics_steps_per_control_tick;
+  const double tick_s = settings.world.time_step_s * substeps;
+  const long long ticks = std::llround(settings.seconds / tick_s);
+  constexpr double kRunawaySpeed_mps = 50;
+
+  EpisodeResult result;
+  result.genome = genome;
+  FitnessAccumulator fitness(settings.fitness, settings.seconds, settings.fall.max_tilt_rad);
+  robot_model::SensorReadings sensors = robot.read_sensors();
+  const Eigen::Vector3d start = sensors.torso_position_m;
+  double previous_yaw = sensors.torso_yaw_rad;
+  std::vector<double> targets;
+
+  for (long long tick = 0; tick < ticks; ++tick) {
+    const double t = static_cast<double>(tick) * tick_s;
+    cpg.step(tick_s);
+    controller.targets(t, cpg, sensors, targets);
+    robot.set_joint_targets(targets);
+    if (trace) trace({t, sensors, cpg, robot.joint_targets()});
+    for (int s = 0; s < substeps; ++s) {
+      robot.apply_servos();
+      world.step();
+      robot.after_step();
+    }
+    robot.read_sensors(sensors);
+    result.sim_seconds = world.time_s();
+    if (!sensors.torso_position_m.allFinite() || !(sensors.torso_velocity_mps.norm() < kRunawaySpeed_mps) ||
+        !cpg.finite()) {
+      result.valid = false;
+      result.reason = "simulation diverged at t = " + std::to_string(result.sim_seconds) + " s";
+      break;
+    }
+    double yaw_change = sensors.torso_yaw_rad - previous_yaw;
+    yaw_change = std::remainder(yaw_change, 2 * std::numbers::pi);  // unwrap
+    previous_yaw = sensors.torso_yaw_rad;
+    fitness.add_tick(tick_s, sensors.torso_pitch_rad, sensors.torso_roll_rad, yaw_change);
+    if (has_fallen(settings.fall, sensors.torso_position_m.z(), start.z(), sensors.torso_pitch_rad,
+                   sensors.torso_roll_rad)) {
+      result.fell = true;
+      result.fall_time_s = result.sim_seconds;
+      break;
+    }
+  }
+  result.distance_m = sensors.torso_position_m.x() - start.x();
+  result.lateral_drift_m = sensors.torso_position_m.y() - start.y();
+  result.mean_velocity_mps = result.distance_m / settings.seconds;
+  if (!result.valid) {
+    result.fitness = FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
+    return result;
+  }
+  result.fitness = fitness.finish(result.distance_m, result.fell, result.sim_seconds);
+  return result;
+}
+
+}  // namespace eros::evaluator
