@@ -28,8 +28,7 @@ void add_model_options(cxxopts::Options& options) {
                                cxxopts::value<std::string>()->default_value(robot_model::default_urdf_path()));
 }
 
-void add_physics_options(cxxopts::Options& options) {
-  const engine::WorldSettings world;
+void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world) {
   options.add_options("Physics")
       ("physics-step", "Physics time step (s)", cxxopts::value<std::string>()->default_value(std::to_string(world.time_step_s)))
       ("solver-iterations", "Constraint solver iterations per step",

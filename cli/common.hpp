@@ -25,7 +25,7 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
 
 /// --urdf, and the physics options shared by verbs that simulate.
 void add_model_options(cxxopts::Options& options);
-void add_physics_options(cxxopts::Options& options);
+void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& defaults = {});
 robot_model::RobotModel load_model(const cxxopts::ParseResult& args);
 engine::WorldSettings world_settings(const cxxopts::ParseResult& args);
 robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);

@@ -4,6 +4,7 @@
 
 #include "cli/common.hpp"
 #include "evaluator/episode.hpp"
+#include "evaluator/settings_json.hpp"
 
 namespace eros::cli {
 namespace {
@@ -51,9 +52,11 @@ int eval_command(int argc, char** argv) {
   options.add_options()
       ("genome", "S1..S7, comma-separated (default: the project's default walking genome)", cxxopts::value<std::string>())
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
-      ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>());
+      ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
+      ("settings", "Episode settings to override: a JSON object, inline or @FILE (see docs/controller.md)",
+       cxxopts::value<std::string>());
   add_model_options(options);
-  add_physics_options(options);
+  add_physics_options(options, evaluator::EpisodeSettings{}.world);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
@@ -61,6 +64,21 @@ int eval_command(int argc, char** argv) {
   settings.seconds = number_option(args, "seconds");
   settings.world = world_settings(args);
   settings.servos = servo_settings(args);
+  if (args.count("settings")) {
+    std::string text = string_option(args, "settings");
+    if (!text.empty() && text[0] == '@') {
+      std::ifstream file(text.substr(1));
+      if (!file) throw UsageError("--settings: cannot read '" + text.substr(1) + "'");
+      text.assign(std::istreambuf_iterator<char>(file), {});
+    }
+    try {
+      evaluator::apply_overrides(settings, nlohmann::json::parse(text));
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(std::string("--settings: not valid JSON: ") + e.what());
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--settings: ") + e.what());
+    }
+  }
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   robot_model::Genome genome = evaluator::default_genome();
   if (args.count("genome")) {

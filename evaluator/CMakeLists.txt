@@ -1,3 +1,3 @@
-add_library(eros_evaluator stand.cpp benchmark.cpp episode.cpp fitness.cpp)
+add_library(eros_evaluator stand.cpp benchmark.cpp episode.cpp fitness.cpp settings_json.cpp)
 target_include_directories(eros_evaluator PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(eros_evaluator PUBLIC eros_robot_model Threads::Threads)
+target_link_libraries(eros_evaluator PUBLIC eros_robot_model Threads::Threads nlohmann_json::nlohmann_json)

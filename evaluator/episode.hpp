@@ -22,7 +22,8 @@ struct GeneRange {
 
 struct EpisodeSettings {
   double seconds = 9.0;  ///< the paper's episode length (s)
-  engine::WorldSettings world;
+  /// 2 ms: halving it changes the default walk's distance by 2.4 % (docs/controller.md).
+  engine::WorldSettings world{.time_step_s = 0.002};
   robot_model::ServoSettings servos;
   robot_model::WalkingDesign walking;
   FitnessSettings fitness;

@@ -27,6 +27,24 @@ Eigen::Matrix3d eig_matrix(const btQuaternion& q) {
 constexpr double kBoxMargin_m = 0.001;  // Bullet's 0.04 m default exceeds a 0.01 m half-sole
 constexpr double kLinkFriction = 1.0;   // contact friction = this × ground friction
 
+constexpr double kSoleContactRadius_m = 0.002;
+
+// A sole touches the ground through one small sphere at each sensor corner: one exact
+// contact per corner and step, where a box on a plane gives Bullet's manifold one to four
+// points that come and go from step to step. The box stays the foot's mass and inertia.
+btCollisionShape* make_sole_shape(engine::World& world, const RobotModel& model, int link_index) {
+  const Link& link = model.links()[link_index];
+  auto compound = std::make_unique<btCompoundShape>(false, 4);
+  for (const SoleSensor& sensor : model.sole_sensors()) {
+    if (sensor.link != link_index) continue;
+    btTransform local;
+    local.setIdentity();
+    local.setOrigin(bt(sensor.position_m - link.com_m + Eigen::Vector3d(0, 0, kSoleContactRadius_m)));
+    compound->addChildShape(local, world.own(std::make_unique<btSphereShape>(btScalar(kSoleContactRadius_m))));
+  }
+  return world.own(std::move(compound));
+}
+
 // Collision shape of a link, placed relative to its centre of mass (Bullet's link frame).
 btCollisionShape* make_shape(engine::World& world, const Link& link) {
   auto single = [&](const Shape& s) -> std::unique_ptr<btCollisionShape> {
@@ -117,7 +135,9 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
   for (std::size_t l = 0; l < links.size(); ++l) {
     const int index = bullet_index[l];
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), index);
-    collider->setCollisionShape(make_shape(world, links[l]));
+    const bool sole = std::any_of(model.sole_sensors().begin(), model.sole_sensors().end(),
+                                  [&](const SoleSensor& sensor) { return sensor.link == static_cast<int>(l); });
+    collider->setCollisionShape(sole ? make_sole_shape(world, model, static_cast<int>(l)) : make_shape(world, links[l]));
     collider->setFriction(static_cast<btScalar>(kLinkFriction));
     collider->setRestitution(0);
     btMultiBodyLinkCollider* added = world.add_collider(std::move(collider), group, mask);

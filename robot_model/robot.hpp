@@ -21,7 +21,7 @@ struct ServoSettings {
   /// motor: Bullet's implicit velocity motors (a constraint row per joint, stable at any step);
   /// pd: explicit torques kp·error − kd·velocity (no constraint rows, needs a small step).
   Mode mode = Mode::motor;
-  double motor_gain_per_s = 60;        ///< motor: commanded joint speed = gain × position error (1/s)
+  double motor_gain_per_s = 30;        ///< motor: commanded joint speed = gain × position error (1/s)
   double pd_kp_nm_per_rad = 20;        ///< pd: stiffness (N·m/rad)
   double pd_kd_nms_per_rad = 0.05;     ///< pd: damping (N·m·s/rad)
 };

@@ -52,7 +52,7 @@ void WalkingController::targets(double time_s, const MatsuokaState& cpg, const S
                                 d.hip_pitch_per_torso_pitch_rate * sensors.torso_angular_velocity_rad_s.y();
   const double roll_feedback = d.hip_roll_per_torso_roll * sensors.torso_roll_rad;
 
-  for (const auto [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
+  for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
                                         std::array{kHipPitchL, kKneeL, kAnklePitchL}}) {
     const double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
     const double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
@@ -67,7 +67,8 @@ void WalkingController::targets(double time_s, const MatsuokaState& cpg, const S
   for (const int n : {kShoulderPitchR, kShoulderPitchL}) out[joint_of(n)] = d.shoulder_pitch_gain * theta(n);
   out[joint_of(kShoulderRollR)] = -d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollR);
   out[joint_of(kShoulderRollL)] = d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollL);
-  out[left_hip_yaw_] = out[right_hip_yaw_] = 0;  // straight walking: the paper has no turning
+  // Straight walking (the paper has no turning): hip-z only holds the heading.
+  out[left_hip_yaw_] = out[right_hip_yaw_] = d.hip_yaw_per_torso_yaw * sensors.torso_yaw_rad;
   out[left_elbow_] = out[right_elbow_] = d.elbow_rad;
 }
 

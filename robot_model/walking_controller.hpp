@@ -27,7 +27,8 @@ struct WalkingDesign {
   // Feedback with fixed gains (in the spirit of Eq. 11: tilt and angular velocity into the hips).
   double hip_pitch_per_torso_pitch = -1.0;        ///< rad per rad, both hips
   double hip_pitch_per_torso_pitch_rate = -0.06;  ///< rad per rad/s
-  double hip_roll_per_torso_roll = -0.5;          ///< rad per rad, both hips
+  double hip_roll_per_torso_roll = -0.15;         ///< rad per rad, both hips
+  double hip_yaw_per_torso_yaw = 0.0;             ///< rad per rad, both hips: holds the heading
   // Start-up: the oscillating part is blended in with a cosine ramp.
   double ramp_start_s = 0.5, ramp_end_s = 3.0;
 };
