@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <sstream>
@@ -24,6 +25,34 @@ std::vector<double> parse_genome(const std::string& text) {
 }
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+// Key points of the body for stick figures: a point given in a link's frame.
+struct KeyPoint {
+  std::string name;
+  int link;
+  Eigen::Vector3d offset_m;
+};
+
+std::vector<KeyPoint> key_points(const robot_model::RobotModel& model) {
+  const int torso = model.link_index("torso");
+  const double head_top_m = model.links()[torso].shapes.back().centre_m.z() +
+                            model.links()[torso].shapes.back().box_size_m.z() / 2;
+  std::vector<KeyPoint> points = {{"pelvis", torso, {0, 0, 0}}, {"head_top", torso, {0, 0, head_top_m}}};
+  for (const std::string side : {"left", "right"}) {
+    const auto& front = model.sole_sensors()[side == "left" ? 0 : 4].position_m;  // front-left corner
+    const auto& rear = model.sole_sensors()[side == "left" ? 3 : 7].position_m;   // rear-left corner
+    const int foot = model.link_index(side + "_foot"), forearm = model.link_index(side + "_forearm");
+    points.push_back({side + "_hip", model.link_index(side + "_thigh"), {0, 0, 0}});
+    points.push_back({side + "_knee", model.link_index(side + "_shin"), {0, 0, 0}});
+    points.push_back({side + "_ankle", foot, {0, 0, 0}});
+    points.push_back({side + "_toe", foot, {front.x(), 0, front.z()}});
+    points.push_back({side + "_heel", foot, {rear.x(), 0, rear.z()}});
+    points.push_back({side + "_shoulder", model.link_index(side + "_upper_arm"), {0, 0, 0}});
+    points.push_back({side + "_elbow", forearm, {0, 0, 0}});
+    points.push_back({side + "_hand", forearm, 2 * model.links()[forearm].com_m});
+  }
+  return points;
+}
 
 }  // namespace
 
@@ -91,6 +120,7 @@ int eval_command(int argc, char** argv) {
 
   std::ofstream trace_file;
   evaluator::TraceSink trace;
+  const std::vector<KeyPoint> points = key_points(model);
   if (args.count("trace")) {
     const std::string path = string_option(args, "trace");
     trace_file.open(path);
@@ -99,11 +129,16 @@ int eval_command(int argc, char** argv) {
     for (const auto& j : model.joints())
       joints.push_back({{"name", j.name}, {"table1_index", j.table1_index ? nlohmann::json(*j.table1_index) : nlohmann::json(nullptr)}});
     for (const auto& l : model.links()) links.push_back(l.name);
+    nlohmann::json point_names = nlohmann::json::array();
+    for (const KeyPoint& p : points) point_names.push_back(p.name);
     trace_file << nlohmann::json({{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
+                                  {"key_points", point_names},
                                   {"physics_step_s", settings.world.time_step_s}})
                       .dump()
                << '\n';
     trace = [&](const evaluator::TickTrace& t) {
+      nlohmann::json where = nlohmann::json::array();
+      for (const KeyPoint& p : points) where.push_back(vec(t.robot.link_pose_world(p.link) * p.offset_m));
       nlohmann::json theta = nlohmann::json::array();
       for (int n = 1; n <= robot_model::kCpgJoints; ++n) theta.push_back(t.cpg.joint_signal(n));
       const auto& s = t.sensors;
@@ -116,7 +151,8 @@ int eval_command(int argc, char** argv) {
                                     {"sole_force_n", s.sole_force_n},
                                     {"theta", theta},
                                     {"target_rad", t.targets_rad},
-                                    {"angle_rad", s.joint_angle_rad}})
+                                    {"angle_rad", s.joint_angle_rad},
+                                    {"key_points_m", where}})
                         .dump()
                  << '\n';
     };

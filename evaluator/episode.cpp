@@ -71,13 +71,14 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
   const Eigen::Vector3d start = sensors.torso_position_m;
   double previous_yaw = sensors.torso_yaw_rad;
   std::vector<double> targets;
+  robot_model::WalkingController::State controller_state;
 
   for (long long tick = 0; tick < ticks; ++tick) {
     const double t = static_cast<double>(tick) * tick_s;
     cpg.step(tick_s);
-    controller.targets(t, cpg, sensors, targets);
+    controller.targets(t, tick_s, cpg, sensors, controller_state, targets);
     robot.set_joint_targets(targets);
-    if (trace) trace({t, sensors, cpg, robot.joint_targets()});
+    if (trace) trace({t, sensors, cpg, robot.joint_targets(), robot});
     for (int s = 0; s < substeps; ++s) {
       robot.apply_servos();
       world.step();

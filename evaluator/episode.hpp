@@ -58,6 +58,7 @@ struct TickTrace {
   const robot_model::SensorReadings& sensors;
   const robot_model::MatsuokaState& cpg;
   const std::vector<double>& targets_rad;
+  const robot_model::Robot& robot;
 };
 using TraceSink = std::function<void(const TickTrace&)>;
 

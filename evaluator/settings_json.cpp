@@ -36,6 +36,7 @@ std::map<std::string, double*> numeric_fields(EpisodeSettings& s) {
       {"walking.elbow_rad", &w.elbow_rad},
       {"walking.hip_pitch_per_torso_pitch", &w.hip_pitch_per_torso_pitch},
       {"walking.hip_pitch_per_torso_pitch_rate", &w.hip_pitch_per_torso_pitch_rate},
+      {"walking.pitch_rate_filter_s", &w.pitch_rate_filter_s},
       {"walking.hip_roll_per_torso_roll", &w.hip_roll_per_torso_roll},
       {"walking.hip_yaw_per_torso_yaw", &w.hip_yaw_per_torso_yaw},
       {"walking.ramp_start_s", &w.ramp_start_s},

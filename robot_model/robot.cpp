@@ -262,11 +262,12 @@ void Robot::read_sensors(SensorReadings& out) const {
   }
 }
 
-std::vector<Eigen::Vector3d> Robot::link_origins_world() const {
-  std::vector<Eigen::Vector3d> out;
-  for (std::size_t l = 0; l < colliders_.size(); ++l)
-    out.push_back(eig(colliders_[l]->getWorldTransform() * bt(-model_.links()[l].com_m)));
-  return out;
+Eigen::Isometry3d Robot::link_pose_world(int link) const {
+  const btTransform& com = colliders_.at(link)->getWorldTransform();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = eig_matrix(com.getRotation());
+  pose.translation() = eig(com.getOrigin()) - pose.linear() * model_.links()[link].com_m;
+  return pose;
 }
 
 void Robot::set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,

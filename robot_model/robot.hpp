@@ -79,8 +79,8 @@ class Robot {
   void read_sensors(SensorReadings& out) const;  ///< reuses out's storage
   Eigen::Matrix3d torso_world_from_body() const;
 
-  /// Origin of each link frame (RobotModel::links() order) in the world (m): for pictures.
-  std::vector<Eigen::Vector3d> link_origins_world() const;
+  /// Pose of a link's frame (RobotModel::links() index) in the world.
+  Eigen::Isometry3d link_pose_world(int link) const;
 
   /// Places the base at a pose and velocity directly (tests, perturbations).
   void set_torso_state(const Eigen::Vector3d& com_position_m, const Eigen::Matrix3d& world_from_body,

@@ -15,6 +15,7 @@ constexpr int kShoulderRollR = 11, kShoulderPitchR = 12, kShoulderPitchL = 13, k
 
 std::string validate(const WalkingDesign& d) {
   if (std::string why = validate(d.oscillator); !why.empty()) return why;
+  if (!(std::isfinite(d.pitch_rate_filter_s) && d.pitch_rate_filter_s >= 0)) return "pitch_rate_filter_s must be >= 0";
   if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
     return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
   return {};
@@ -42,14 +43,17 @@ double WalkingController::ramp(double t) const {
   return 0.5 - 0.5 * std::cos(std::numbers::pi * phase);
 }
 
-void WalkingController::targets(double time_s, const MatsuokaState& cpg, const SensorReadings& sensors,
-                                std::vector<double>& out) const {
+void WalkingController::targets(double time_s, double tick_s, const MatsuokaState& cpg, const SensorReadings& sensors,
+                                State& state, std::vector<double>& out) const {
   const WalkingDesign& d = design_;
+  // Contact impacts make the raw gyro spiky; fed straight back they make the hips chatter.
+  const double alpha = d.pitch_rate_filter_s > 0 ? tick_s / (d.pitch_rate_filter_s + tick_s) : 1.0;
+  state.pitch_rate_rad_s += alpha * (sensors.torso_angular_velocity_rad_s.y() - state.pitch_rate_rad_s);
   out.assign(model_.joints().size(), 0.0);
   const double a = ramp(time_s);
   auto theta = [&](int n) { return a * cpg.joint_signal(n); };
   const double pitch_feedback = d.hip_pitch_per_torso_pitch * sensors.torso_pitch_rad +
-                                d.hip_pitch_per_torso_pitch_rate * sensors.torso_angular_velocity_rad_s.y();
+                                d.hip_pitch_per_torso_pitch_rate * state.pitch_rate_rad_s;
   const double roll_feedback = d.hip_roll_per_torso_roll * sensors.torso_roll_rad;
 
   for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
@@ -76,7 +80,8 @@ std::vector<double> WalkingController::initial_posture() const {
   std::vector<double> out;
   const MatsuokaNetwork network = MatsuokaNetwork::eros(design_.oscillator);
   const MatsuokaState resting(network, Genome{1, 1, 1, 1, 1, 1, 1}, 0.0);
-  targets(0.0, resting, SensorReadings{}, out);
+  State state;
+  targets(0.0, 0.0, resting, SensorReadings{}, state, out);
   return out;
 }
 

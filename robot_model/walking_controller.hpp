@@ -27,6 +27,7 @@ struct WalkingDesign {
   // Feedback with fixed gains (in the spirit of Eq. 11: tilt and angular velocity into the hips).
   double hip_pitch_per_torso_pitch = -1.0;        ///< rad per rad, both hips
   double hip_pitch_per_torso_pitch_rate = -0.06;  ///< rad per rad/s
+  double pitch_rate_filter_s = 0.02;              ///< first-order low-pass on the gyro (0: none)
   double hip_roll_per_torso_roll = -0.15;         ///< rad per rad, both hips
   double hip_yaw_per_torso_yaw = 0.0;             ///< rad per rad, both hips: holds the heading
   // Start-up: the oscillating part is blended in with a cosine ramp.
@@ -38,10 +39,16 @@ std::string validate(const WalkingDesign& design);
 /// Joint indices of the model for each Table 1 joint, found once.
 class WalkingController {
  public:
+  /// What the controller remembers between ticks; owned by the episode.
+  struct State {
+    double pitch_rate_rad_s = 0;  ///< low-passed gyro pitch rate
+  };
+
   WalkingController(const RobotModel& model, const WalkingDesign& design);
 
-  /// Joint targets (rad, model joint order) at time t from the CPG and the sensors.
-  void targets(double time_s, const MatsuokaState& cpg, const SensorReadings& sensors,
+  /// Joint targets (rad, model joint order) at time t from the CPG and the sensors;
+  /// `tick_s` is the time since the last call.
+  void targets(double time_s, double tick_s, const MatsuokaState& cpg, const SensorReadings& sensors, State& state,
                std::vector<double>& out) const;
   /// The posture the walk starts from (t = 0, no oscillation, no feedback).
   std::vector<double> initial_posture() const;
