@@ -19,6 +19,7 @@ std::string validate(const EpisodeSettings& s) {
     return "gene range must satisfy 0 <= h_min < h_max";
   if (s.physics_steps_per_control_tick < 1 || s.physics_steps_per_control_tick > 1000)
     return "physics_steps_per_control_tick must be in [1, 1000]";
+  if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
   return {};
 }
 
@@ -62,7 +63,6 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
   const int substeps = settings.physics_steps_per_control_tick;
   const double tick_s = settings.world.time_step_s * substeps;
   const long long ticks = std::llround(settings.seconds / tick_s);
-  constexpr double kRunawaySpeed_mps = 50;
 
   EpisodeResult result;
   result.genome = genome;
@@ -86,7 +86,7 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
     }
     robot.read_sensors(sensors);
     result.sim_seconds = world.time_s();
-    if (!sensors.torso_position_m.allFinite() || !(sensors.torso_velocity_mps.norm() < kRunawaySpeed_mps) ||
+    if (!sensors.torso_position_m.allFinite() || !(sensors.torso_velocity_mps.norm() < settings.runaway_speed_mps) ||
         !cpg.finite()) {
       result.valid = false;
       result.reason = "simulation diverged at t = " + std::to_string(result.sim_seconds) + " s";

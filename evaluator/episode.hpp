@@ -29,7 +29,8 @@ struct EpisodeSettings {
   FitnessSettings fitness;
   FallCriteria fall;
   GeneRange genes;
-  int physics_steps_per_control_tick = 1;  ///< the CPG and controller run every this many physics steps
+  int physics_steps_per_control_tick = 1;
+  double runaway_speed_mps = 50;  ///< a torso faster than this means the simulation diverged  ///< the CPG and controller run every this many physics steps
 };
 
 std::string validate(const EpisodeSettings& settings);

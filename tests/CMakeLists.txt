@@ -3,8 +3,12 @@ add_executable(eros_tests
   robot_model/robot_model_test.cpp
   robot_model/joint_map_test.cpp
   robot_model/robot_test.cpp
+  robot_model/runge_kutta_gill_test.cpp
+  robot_model/matsuoka_network_test.cpp
   evaluator/stand_test.cpp
   evaluator/benchmark_test.cpp
+  evaluator/fitness_test.cpp
+  evaluator/episode_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(eros_tests PRIVATE eros_evaluator Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
