@@ -6,6 +6,7 @@
 #include "cli/common.hpp"
 #include "evaluator/episode.hpp"
 #include "evaluator/settings_json.hpp"
+#include "robot_model/cpg_analysis.hpp"
 
 namespace eros::cli {
 namespace {
@@ -162,6 +163,12 @@ int eval_command(int argc, char** argv) {
   const evaluator::EpisodeResult r = evaluator::run_episode(model, genome, settings, trace);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json out = episode_json(r);
+  // The CPG alone, without the body: does this genome make it oscillate?
+  const robot_model::CpgOscillation cpg = robot_model::analyse_cpg(
+      robot_model::MatsuokaNetwork::eros(settings.walking.oscillator), genome, 12.0, settings.world.time_step_s);
+  out["cpg"] = {{"oscillates", cpg.oscillates},
+                {"frequency_hz", cpg.frequency_hz},
+                {"min_amplitude", cpg.min_amplitude}};
   out["wall_ms"] = wall_ms;
   print_json_line(out);
   return 0;

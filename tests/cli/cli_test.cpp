@@ -69,6 +69,55 @@ TEST_CASE("eros stand prints the standing report") {
   CHECK(j["sole_force_sum_n"].get<double>() == Approx(29.43).epsilon(0.05));
 }
 
+TEST_CASE("eros eval prints one walk with every field") {
+  char trace_path[] = "/tmp/eros_trace_XXXXXX";
+  close(mkstemp(trace_path));
+  const Run r = run(std::string("eval --seconds 3 --trace ") + trace_path);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"genome", "fitness", "mean_velocity_mps", "distance_m", "lateral_drift_m", "fell",
+                          "fall_time_s", "valid", "reason", "sim_seconds", "wall_ms"})
+    CHECK(j.contains(key));
+  for (const char* key : {"total", "tilt_pitch", "tilt_roll", "velocity_shortfall", "heading_change"})
+    CHECK(j["fitness"][key].is_number());
+  CHECK(j["genome"].size() == 7);
+  CHECK(j["sim_seconds"].get<double>() == Approx(3.0));
+  CHECK(j["cpg"]["oscillates"] == true);
+  // The trace: a header, then one line per 2 ms control tick.
+  std::ifstream trace(trace_path);
+  std::string line;
+  int lines = 0;
+  nlohmann::json last;
+  while (std::getline(trace, line)) {
+    last = nlohmann::json::parse(line);
+    ++lines;
+  }
+  std::remove(trace_path);
+  CHECK(lines == 1 + 1500);
+  for (const char* key : {"t", "torso_position_m", "torso_pitch_rad", "torso_roll_rad", "angular_velocity_rad_s",
+                          "sole_force_n", "theta", "target_rad", "angle_rad"})
+    CHECK(last.contains(key));
+  CHECK(last["theta"].size() == 14);
+  CHECK(last["angle_rad"].size() == 18);
+}
+
+TEST_CASE("eros eval rejects a bad genome, naming the gene") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"eval --genome 1,2,3", "7 genes"},
+      {"eval --genome 1.5,1.5,1.5,nan,1.5,1.5,1.5", "S4"},
+      {"eval --genome 1.5,1.5,1.5,1.5,1.5,1.5,9", "S7 = 9 is outside"},
+      {"eval --genome 1.5,x,1.5,1.5,1.5,1.5,1.5", "S2"},
+      {R"(eval --settings '{"walking":{"nope":1}}')", "walking.nope"},
+      {"eval --settings not-json", "not valid JSON"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    INFO(arguments);
+    const Run r = run(arguments);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(expected));
+  }
+}
+
 TEST_CASE("eros bench prints medians and ranges") {
   const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2");
   REQUIRE(r.exit_code == 0);
@@ -80,7 +129,7 @@ TEST_CASE("eros bench prints medians and ranges") {
 }
 
 TEST_CASE("every verb has --help") {
-  for (const char* verb : {"model", "stand", "bench"}) {
+  for (const char* verb : {"model", "stand", "eval", "bench"}) {
     INFO(verb);
     const Run r = run(std::string(verb) + " --help");
     CHECK(r.exit_code == 0);
