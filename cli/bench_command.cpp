@@ -40,7 +40,9 @@ int bench_command(int argc, char** argv) {
       ("timed-seconds", "Simulated seconds timed per step-cost repeat",
        cxxopts::value<std::string>()->default_value(std::to_string(defaults.timed_seconds)))
       ("builds", "Worlds built and destroyed per build-cost repeat",
-       cxxopts::value<std::string>()->default_value(std::to_string(defaults.builds_per_repeat)));
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.builds_per_repeat)))
+      ("episode-seconds", "Length of the timed walking episode (s)",
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.episode_seconds)));
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
@@ -48,6 +50,7 @@ int bench_command(int argc, char** argv) {
   settings.repeats = integer_option(args, "repeats");
   settings.timed_seconds = number_option(args, "timed-seconds");
   settings.builds_per_repeat = integer_option(args, "builds");
+  settings.episode_seconds = number_option(args, "episode-seconds");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
 
@@ -70,6 +73,12 @@ int bench_command(int argc, char** argv) {
                    {"solver_iterations", settings.solver_iterations},
                    {"repeats", r.repeats},
                    {"standing_step_cost", steps},
+                   {"walking_episode",
+                    {{"seconds", settings.episode_seconds},
+                     {"physics_step_s", r.episode.physics_step_s},
+                     {"wall_ms", to_json(r.episode.episode_ms)},
+                     {"replay_without_controller_ms", to_json(r.episode.replay_ms)},
+                     {"controller_overhead_ratio", to_json(r.episode.overhead_ratio)}}},
                    {"world_build_teardown_us", to_json(r.build_teardown_us)},
                    {"bytes_per_world", to_json(r.bytes_per_world)}});
   return 0;

@@ -11,6 +11,7 @@ extern "C" std::size_t __sanitizer_get_current_allocated_bytes();  // libasan's 
 #include <memory>
 #include <stdexcept>
 
+#include "evaluator/episode.hpp"
 #include "evaluator/fall.hpp"
 #include "robot_model/posture.hpp"
 
@@ -51,6 +52,43 @@ struct StandingRobot {
   }
 };
 
+EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSettings& settings) {
+  EpisodeSettings episode;
+  episode.seconds = settings.episode_seconds;
+  const robot_model::Genome genome = default_genome();
+  std::vector<std::vector<double>> targets;
+  run_episode(model, genome, episode, [&](const TickTrace& t) { targets.push_back(t.targets_rad); });
+  const robot_model::WalkingController controller(model, episode.walking);
+  robot_model::Placement placement;
+  placement.joint_angles_rad = controller.initial_posture();
+
+  EpisodeCost cost;
+  cost.physics_step_s = episode.world.time_step_s;
+  std::vector<double> full, replay, ratio;
+  for (int r = 0; r < settings.repeats; ++r) {
+    auto start = Clock::now();
+    run_episode(model, genome, episode);
+    full.push_back(microseconds_since(start) / 1000);
+    start = Clock::now();
+    {
+      engine::World world(episode.world);
+      robot_model::Robot robot(world, model, episode.servos, placement);
+      for (const auto& tick : targets) {
+        robot.set_joint_targets(tick);
+        robot.apply_servos();
+        world.step();
+        robot.after_step();
+      }
+    }
+    replay.push_back(microseconds_since(start) / 1000);
+    ratio.push_back(full.back() / replay.back() - 1);
+  }
+  cost.episode_ms = stat_of(full);
+  cost.replay_ms = stat_of(replay);
+  cost.overhead_ratio = stat_of(ratio);
+  return cost;
+}
+
 }  // namespace
 
 std::string validate(const BenchSettings& s) {
@@ -59,6 +97,7 @@ std::string validate(const BenchSettings& s) {
   if (!(s.settle_seconds >= 0 && s.settle_seconds <= 60)) return "settle_seconds must be in [0, 60]";
   if (s.builds_per_repeat < 1 || s.builds_per_repeat > 100000) return "builds_per_repeat must be in [1, 100000]";
   if (s.time_steps_s.empty()) return "time_steps_s must not be empty";
+  if (!(s.episode_seconds > 0 && s.episode_seconds <= 600)) return "episode_seconds must be in (0, 600]";
   for (double dt : s.time_steps_s) {
     engine::WorldSettings w;
     w.time_step_s = dt;
@@ -117,6 +156,9 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
       result.step_costs.push_back(cost);
     }
   }
+
+  tell("walking episode vs replaying its joint targets");
+  result.episode = measure_episode(model, settings);
 
   tell("world build + teardown");
   const engine::WorldSettings default_world;

@@ -17,6 +17,7 @@ struct BenchSettings {
   double settle_seconds = 0.5;          ///< stepped untimed first, so the timing sees a settled stance
   int builds_per_repeat = 200;          ///< worlds built and torn down per build-cost repeat
   std::vector<double> time_steps_s = {0.001, 1.0 / 240};
+  double episode_seconds = 9.0;         ///< the walking episode timed (the paper's length)
   int solver_iterations = 10;
 };
 
@@ -35,7 +36,17 @@ struct StepCost {
   bool stood = true;  ///< the robot was still standing at the end of every repeat
 };
 
+/// A 9 s episode of the default genome against the same physics without the controller:
+/// its recorded joint targets replayed into a fresh world (no CPG, sensors or fitness).
+struct EpisodeCost {
+  double physics_step_s = 0;
+  Stat episode_ms;      ///< run_episode, default settings
+  Stat replay_ms;       ///< the same joint targets and physics, nothing else
+  Stat overhead_ratio;  ///< episode / replay − 1, per repeat
+};
+
 struct BenchResult {
+  EpisodeCost episode;
   std::vector<StepCost> step_costs;
   Stat build_teardown_us;   ///< one World + Robot built and destroyed
   Stat bytes_per_world;     ///< heap held by one World + Robot after 10 steps

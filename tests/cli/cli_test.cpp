@@ -119,12 +119,13 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene") {
 }
 
 TEST_CASE("eros bench prints medians and ranges") {
-  const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2");
+  const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["standing_step_cost"].size() == 4);
   CHECK(j["world_build_teardown_us"]["median"].get<double>() > 0);
   CHECK(j["bytes_per_world"]["median"].get<double>() > 0);
+  CHECK(j["walking_episode"]["wall_ms"]["median"].get<double>() > 0);
   CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
 }
 

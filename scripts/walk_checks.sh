@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# The walking acceptance runs: the default genome for 9 s and 30 s, at ground friction
+# 0.8 and 1.2, and with the physics step halved. One line per run.
+#   scripts/walk_checks.sh [EROS]     (default build/eros)
+set -euo pipefail
+eros="${1:-$(dirname "$0")/../build/eros}"
+run() {
+  local label="$1"
+  shift
+  "$eros" eval "$@" | /usr/bin/python3 -c "
+import json, sys
+d = json.load(sys.stdin)
+print(f\"| $label | {d['distance_m']:.3f} | {d['lateral_drift_m']:+.3f} | {d['fell']} | {d['fitness']['total']:.4f} | {d['wall_ms']:.0f} |\")"
+}
+echo "| run | distance (m) | lateral drift (m) | fell | fitness | wall ms |"
+echo "|---|---|---|---|---|---|"
+run "default, 9 s, 2 ms step" 
+run "30 s" --seconds 30
+run "friction 0.8" --friction 0.8
+run "friction 1.2" --friction 1.2
+run "physics step halved (1 ms)" --physics-step 0.001
+run "physics step quartered (0.5 ms)" --physics-step 0.0005
