@@ -43,5 +43,6 @@ int model_command(int argc, char** argv);
 int stand_command(int argc, char** argv);
 int bench_command(int argc, char** argv);
 int eval_command(int argc, char** argv);
+int evolve_command(int argc, char** argv);
 
 }  // namespace eros::cli

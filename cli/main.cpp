@@ -14,6 +14,7 @@ constexpr const char* kUsage =
     "usage: eros VERB [options]     (eros VERB --help for a verb's options)\n"
     "\n"
     "verbs:\n"
+    "  evolve   evolve S1..S7 with the steady-state GA (JSON-lines events, checkpoints, resume)\n"
     "  eval     run one walking episode of a genome (S1..S7) and print its fitness and walk\n"
     "  model    print the robot model (mass, height, joints, sole sensors) as JSON\n"
     "  stand    hold the standing posture for a while and report balance and sole forces\n"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   try {
     if (verb == "model") return eros::cli::model_command(argc - 1, argv + 1);
     if (verb == "stand") return eros::cli::stand_command(argc - 1, argv + 1);
+    if (verb == "evolve") return eros::cli::evolve_command(argc - 1, argv + 1);
     if (verb == "eval") return eros::cli::eval_command(argc - 1, argv + 1);
     if (verb == "bench") return eros::cli::bench_command(argc - 1, argv + 1);
     std::cerr << "eros: unknown verb '" << verb << "'\n\n" << kUsage;

@@ -9,6 +9,8 @@ add_executable(eros_tests
   evaluator/benchmark_test.cpp
   evaluator/fitness_test.cpp
   evaluator/episode_test.cpp
+  evaluator/evolution_test.cpp
+  ga/ssga_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(eros_tests PRIVATE eros_evaluator Catch2::Catch2WithMain nlohmann_json::nlohmann_json)

@@ -118,6 +118,87 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene") {
   }
 }
 
+namespace {
+
+std::vector<nlohmann::json> events_without_timing(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    for (const char* f : {"wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads"}) e.erase(f);
+    out.push_back(e);
+  }
+  return out;
+}
+
+std::string write_small_config(const std::string& dir) {
+  const std::string path = dir + "/small.json";
+  std::ofstream(path) << R"({"seed": 5, "ga": {"population": 4, "generations": 6}, "episode": {"seconds": 2.0}})";
+  return path;
+}
+
+std::string make_temp_dir() {
+  char dir[] = "/tmp/eros_evolve_test_XXXXXX";
+  REQUIRE(mkdtemp(dir) != nullptr);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("eros evolve killed with SIGKILL resumes to the events of an unbroken run") {
+  const std::string dir = make_temp_dir();
+  const std::string config = write_small_config(dir);
+  REQUIRE(run("evolve --threads 1 --config " + config + " --out " + dir + "/unbroken.jsonl").exit_code == 0);
+  const auto reference = events_without_timing(dir + "/unbroken.jsonl");
+  REQUIRE(reference.size() == 1 + 4 + 1 + 6 * 2 + 1);
+  // Kill it part-way (wherever it is), then resume.
+  const std::string killed = dir + "/killed.jsonl";
+  std::system((std::string("(") + EROS_BINARY + " evolve --threads 1 --config " + config + " --out " + killed +
+               " 2>/dev/null & pid=$!; sleep 0.6; kill -9 $pid; wait $pid) 2>/dev/null")
+                  .c_str());
+  const Run resumed = run("evolve --resume " + killed);
+  CHECK(resumed.exit_code == 0);
+  CHECK(events_without_timing(killed) == reference);
+}
+
+TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exits non-zero, and resumes") {
+  const std::string dir = make_temp_dir();
+  const std::string config = write_small_config(dir);
+  REQUIRE(run("evolve --threads 2 --config " + config + " --out " + dir + "/unbroken.jsonl").exit_code == 0);
+  const std::string path = dir + "/int.jsonl";
+  const int status = std::system((std::string("(") + EROS_BINARY + " evolve --threads 2 --config " + config +
+                                  " --out " + path + " 2>/dev/null & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
+                                  "exit $?)")
+                                     .c_str());
+  const auto events = events_without_timing(path);
+  if (events.back()["status"] == "interrupted") {  // it was still running when the signal came
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK(events.back()["event"] == "done");
+  }
+  CHECK(run("evolve --resume " + path).exit_code == 0);
+  CHECK(events_without_timing(path) == events_without_timing(dir + "/unbroken.jsonl"));
+}
+
+TEST_CASE("eros evolve rejects bad arguments") {
+  const std::pair<const char*, const char*> cases[] = {
+      {"evolve --generations -3", "generations"},
+      {"evolve --population 1", "population"},
+      {"evolve --offspring 0", "offspring"},
+      {"evolve --seed -1", "--seed"},
+      {"evolve --sls on", "--sls"},
+      {"evolve --config /nonexistent.json", "/nonexistent.json"},
+      {"evolve --resume /nonexistent/run.jsonl", "no checkpoint"},
+      {"evolve --resume x.jsonl --seed 3", "drop --seed"},
+  };
+  for (const auto& [arguments, expected] : cases) {
+    INFO(arguments);
+    const Run r = run(arguments);
+    CHECK(r.exit_code != 0);
+    CHECK_THAT(r.err, Catch::Contains(expected));
+  }
+}
+
 TEST_CASE("eros bench prints medians and ranges") {
   const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2");
   REQUIRE(r.exit_code == 0);
@@ -130,7 +211,7 @@ TEST_CASE("eros bench prints medians and ranges") {
 }
 
 TEST_CASE("every verb has --help") {
-  for (const char* verb : {"model", "stand", "eval", "bench"}) {
+  for (const char* verb : {"model", "stand", "eval", "evolve", "bench"}) {
     INFO(verb);
     const Run r = run(std::string(verb) + " --help");
     CHECK(r.exit_code == 0);

@@ -1,0 +1,118 @@
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "evaluator/evolution.hpp"
+
+namespace eros::cli {
+namespace {
+
+// Set by SIGINT/SIGTERM; a signal handler can only reach a variable of static duration.
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) { stop_requested.store(true); }
+
+std::string duration_text(double seconds) {
+  const long s = static_cast<long>(seconds);
+  char text[32];
+  std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+}  // namespace
+
+int evolve_command(int argc, char** argv) {
+  cxxopts::Options options("eros evolve",
+                           "Evolve S1..S7 with the steady-state GA; writes JSON-lines events and a checkpoint per "
+                           "generation (see docs/events.md)");
+  options.add_options()
+      ("seed", "Random seed of the first run (run r uses seed + r)", cxxopts::value<std::string>())
+      ("generations", "Generations per run (paper: 500)", cxxopts::value<std::string>())
+      ("population", "Population size (paper: 16)", cxxopts::value<std::string>())
+      ("offspring", "Offspring per generation, evaluated in parallel (paper: 1)", cxxopts::value<std::string>())
+      ("runs", "Independent runs sharing the pool", cxxopts::value<std::string>())
+      ("threads", "Worker threads (default: all hardware threads)", cxxopts::value<std::string>()->default_value("0"))
+      ("sls", "Stability learning system during evolution: off (the paper's first stage)",
+       cxxopts::value<std::string>()->default_value("off"))
+      ("config", "Settings file (JSON: seed, runs, ga {...}, episode {...}); flags override it",
+       cxxopts::value<std::string>())
+      ("out", "Events file (JSON lines); its checkpoint is OUT.checkpoint.json",
+       cxxopts::value<std::string>()->default_value("evolution.jsonl"))
+      ("resume", "Continue the evolution of this events file from its checkpoint", cxxopts::value<std::string>());
+  add_model_options(options);
+  cxxopts::ParseResult args;
+  if (!parse_or_help(options, argc, argv, args)) return 0;
+
+  if (string_option(args, "sls") != "off")
+    throw UsageError("--sls: only 'off' is available (the stability learning system is not built yet)");
+  const int threads = integer_option(args, "threads");
+  if (threads < 0 || threads > 1024) throw UsageError("--threads must be in [0, 1024] (0: all hardware threads)");
+  const bool resuming = args.count("resume") > 0;
+  if (resuming)
+    for (const char* flag : {"seed", "generations", "population", "offspring", "runs", "config"})
+      if (args.count(flag)) throw UsageError(std::string("--resume takes its settings from the checkpoint; drop --") + flag);
+
+  evaluator::EvolutionSettings settings;
+  if (!resuming) {
+    if (args.count("config")) {
+      const std::string path = string_option(args, "config");
+      std::ifstream file(path);
+      if (!file) throw UsageError("--config: cannot read '" + path + "'");
+      try {
+        settings = evaluator::apply_config(settings, nlohmann::json::parse(file));
+      } catch (const nlohmann::json::exception& e) {
+        throw UsageError("--config '" + path + "': not valid JSON: " + e.what());
+      } catch (const std::exception& e) {
+        throw UsageError("--config '" + path + "': " + e.what());
+      }
+    }
+    if (args.count("seed")) {
+      const std::string text = string_option(args, "seed");
+      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
+        throw UsageError("--seed: '" + text + "' is not a non-negative integer");
+      settings.seed = std::stoull(text);
+    }
+    if (args.count("generations")) settings.ga.generations = integer_option(args, "generations");
+    if (args.count("population")) settings.ga.population = integer_option(args, "population");
+    if (args.count("offspring")) settings.ga.offspring = integer_option(args, "offspring");
+    if (args.count("runs")) settings.runs = integer_option(args, "runs");
+    if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
+  }
+  const robot_model::RobotModel model = load_model(args);
+  evaluator::EvaluationPool pool(model, threads);
+
+  const std::string out = resuming ? string_option(args, "resume") : string_option(args, "out");
+  if (!resuming) {
+    const auto parent = std::filesystem::path(out).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent);
+  }
+  evaluator::Evolution evolution = resuming ? evaluator::Evolution::resume(model, pool, out)
+                                            : evaluator::Evolution(model, pool, settings, out);
+
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  const bool terminal = isatty(STDERR_FILENO);
+  const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
+    if (!terminal) return;
+    const double rate = p.evaluations / std::max(1e-9, p.elapsed_s);
+    const double left = p.generations - p.generation;
+    const double eta = rate > 0 ? left * evolution.settings().runs * evolution.settings().ga.offspring / rate : 0;
+    std::cerr << "\reros evolve: generation " << p.generation << "/" << p.generations << "  best "
+              << p.best_fitness << "  " << rate << " evaluations/s  ETA " << duration_text(eta) << "   "
+              << std::flush;
+  });
+  if (terminal) std::cerr << '\n';
+  if (status == evaluator::EvolutionStatus::interrupted) {
+    std::cerr << "eros evolve: interrupted; checkpoint written, continue with --resume " << out << '\n';
+    return 130;
+  }
+  return 0;
+}
+
+}  // namespace eros::cli

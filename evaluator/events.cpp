@@ -1,0 +1,64 @@
+#include "evaluator/events.hpp"
+
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace eros::evaluator {
+
+nlohmann::json result_fields(const EpisodeResult& r) {
+  const Fitness& f = r.fitness;
+  return {{"genome", r.genome},
+          {"fitness",
+           {{"total", f.total},
+            {"tilt_pitch", f.tilt_pitch},
+            {"tilt_roll", f.tilt_roll},
+            {"velocity_shortfall", f.velocity_shortfall},
+            {"heading_change", f.heading_change},
+            {"fall_penalty", f.fall_penalty}}},
+          {"mean_velocity_mps", r.mean_velocity_mps},
+          {"distance_m", r.distance_m},
+          {"lateral_drift_m", r.lateral_drift_m},
+          {"fell", r.fell},
+          {"fall_time_s", r.fall_time_s ? nlohmann::json(*r.fall_time_s) : nlohmann::json(nullptr)},
+          {"valid", r.valid},
+          {"reason", r.reason},
+          {"sim_seconds", r.sim_seconds}};
+}
+
+EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
+  std::error_code error;
+  if (keep_bytes == 0) {
+    std::ofstream create(path, std::ios::trunc);
+    if (!create) throw std::runtime_error("cannot write the events file '" + path + "'");
+  } else {
+    const auto size = std::filesystem::file_size(path, error);
+    if (error) throw std::runtime_error("cannot read the events file '" + path + "': " + error.message());
+    if (size < keep_bytes)
+      throw std::runtime_error("the events file '" + path + "' is shorter than its checkpoint says (" +
+                               std::to_string(size) + " < " + std::to_string(keep_bytes) + " bytes)");
+    std::filesystem::resize_file(path, keep_bytes, error);  // drop lines written after the checkpoint
+    if (error) throw std::runtime_error("cannot truncate the events file '" + path + "': " + error.message());
+  }
+  out_.open(path, std::ios::app | std::ios::binary);
+  if (!out_) throw std::runtime_error("cannot append to the events file '" + path + "'");
+  bytes_ = keep_bytes;
+}
+
+void EventWriter::write(nlohmann::json event) {
+  event["schema"] = kEventSchema;
+  const std::string line = event.dump() + "\n";
+  out_ << line << std::flush;
+  if (!out_) throw std::runtime_error("write to the events file '" + path_ + "' failed");
+  bytes_ += line.size();
+}
+
+nlohmann::json without_timing(nlohmann::json event) {
+  if (event.is_object()) {
+    for (const char* field : kTimingFields) event.erase(field);
+    for (auto& [key, value] : event.items()) value = without_timing(value);
+  }
+  return event;
+}
+
+}  // namespace eros::evaluator

@@ -1,0 +1,45 @@
+#pragma once
+// The JSON-lines event log of an evolution (docs/events.md): one object per line, each
+// with "event" and "schema", flushed as written.
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluator/episode.hpp"
+
+namespace eros::evaluator {
+
+constexpr int kEventSchema = 1;
+
+/// Fields that depend on the machine or the moment, not on the inputs: left out when two
+/// event files are compared for determinism.
+inline const char* const kTimingFields[] = {"wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads",
+                                            "host_threads"};
+
+/// The result fields shared by `eros eval`, evaluation events and server results.
+nlohmann::json result_fields(const EpisodeResult& r);
+
+class EventWriter {
+ public:
+  /// Opens `path` for appending after truncating it to `keep_bytes` (0: a new file).
+  /// Throws std::runtime_error naming the file when it cannot be opened.
+  EventWriter(const std::string& path, std::uint64_t keep_bytes);
+  /// Writes one event line (adds "schema") and flushes it.
+  void write(nlohmann::json event);
+  /// Bytes in the file after the last write.
+  std::uint64_t bytes() const { return bytes_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  std::uint64_t bytes_ = 0;
+};
+
+/// Removes the timing fields from an event (recursively), for comparisons.
+nlohmann::json without_timing(nlohmann::json event);
+
+}  // namespace eros::evaluator

@@ -1,0 +1,165 @@
+#include "ga/ssga.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace eros::ga {
+namespace {
+
+// Non-finite fitness (never expected from the pool) sorts as the worst.
+double rank_value(double fitness) { return std::isfinite(fitness) ? fitness : 1e300; }
+
+}  // namespace
+
+std::string validate(const GaSettings& s) {
+  if (s.population < 2 || s.population > 100000) return "population must be in [2, 100000], got " + std::to_string(s.population);
+  if (s.generations < 0 || s.generations > 10000000) return "generations must be in [0, 1e7], got " + std::to_string(s.generations);
+  if (s.genes < 1 || s.genes > 1000) return "genes must be in [1, 1000]";
+  if (!(std::isfinite(s.gene_min) && std::isfinite(s.gene_max) && s.gene_min < s.gene_max))
+    return "gene range must satisfy h_min < h_max";
+  if (s.offspring < 1 || s.offspring > 10000) return "offspring must be in [1, 10000], got " + std::to_string(s.offspring);
+  if (!(s.blx_alpha >= 0 && s.blx_alpha <= 10)) return "blx_alpha must be in [0, 10]";
+  if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1)) return "mutation_rate must be in [0, 1]";
+  if (!(s.mutation_sigma_fraction >= 0 && s.mutation_sigma_fraction <= 10)) return "mutation_sigma_fraction must be in [0, 10]";
+  return {};
+}
+
+nlohmann::json to_json(const GaSettings& s) {
+  return {{"population", s.population},       {"generations", s.generations},
+          {"genes", s.genes},                 {"gene_min", s.gene_min},
+          {"gene_max", s.gene_max},           {"offspring", s.offspring},
+          {"blx_alpha", s.blx_alpha},         {"mutation_rate", s.mutation_rate},
+          {"mutation_sigma_fraction", s.mutation_sigma_fraction}};
+}
+
+GaSettings ga_settings_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::invalid_argument("ga settings must be a JSON object");
+  GaSettings s;
+  for (const auto& [key, value] : j.items()) {
+    auto number = [&]() {
+      if (!value.is_number()) throw std::invalid_argument("ga field '" + key + "' must be a number");
+      return value.get<double>();
+    };
+    auto integer = [&]() {
+      if (!value.is_number_integer()) throw std::invalid_argument("ga field '" + key + "' must be an integer");
+      return value.get<int>();
+    };
+    if (key == "population") s.population = integer();
+    else if (key == "generations") s.generations = integer();
+    else if (key == "genes") s.genes = integer();
+    else if (key == "gene_min") s.gene_min = number();
+    else if (key == "gene_max") s.gene_max = number();
+    else if (key == "offspring") s.offspring = integer();
+    else if (key == "blx_alpha") s.blx_alpha = number();
+    else if (key == "mutation_rate") s.mutation_rate = number();
+    else if (key == "mutation_sigma_fraction") s.mutation_sigma_fraction = number();
+    else throw std::invalid_argument("unknown ga field '" + key + "'");
+  }
+  return s;
+}
+
+SteadyStateGa::SteadyStateGa(const GaSettings& settings, std::uint64_t seed)
+    : settings_(settings), seed_(seed), random_(seed) {
+  if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("ga settings: " + why);
+}
+
+const Individual& SteadyStateGa::best() const {
+  if (population_.empty()) throw std::logic_error("best(): no population yet");
+  return *std::min_element(population_.begin(), population_.end(), [](const Individual& a, const Individual& b) {
+    return rank_value(a.fitness) < rank_value(b.fitness);
+  });
+}
+
+std::vector<std::vector<double>> SteadyStateGa::initial_genomes() {
+  std::vector<std::vector<double>> genomes(settings_.population, std::vector<double>(settings_.genes));
+  for (auto& g : genomes)
+    for (double& gene : g) gene = random_.uniform(settings_.gene_min, settings_.gene_max);
+  return genomes;
+}
+
+void SteadyStateGa::set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) {
+  if (genomes.size() != fitness.size() || static_cast<int>(genomes.size()) != settings_.population)
+    throw std::invalid_argument("set_initial: expected one fitness per initial genome");
+  population_.clear();
+  for (std::size_t i = 0; i < genomes.size(); ++i) population_.push_back({genomes[i], fitness[i], evaluations_++});
+}
+
+int SteadyStateGa::tournament() {
+  const int n = static_cast<int>(population_.size());
+  const int a = random_.below(n);
+  int b = random_.below(n - 1);
+  if (b >= a) ++b;  // two distinct individuals
+  return rank_value(population_[b].fitness) < rank_value(population_[a].fitness) ? b : a;
+}
+
+std::vector<std::vector<double>> SteadyStateGa::make_offspring() {
+  if (population_.empty()) throw std::logic_error("make_offspring(): no population yet");
+  const double range = settings_.gene_max - settings_.gene_min;
+  std::vector<std::vector<double>> children;
+  for (int k = 0; k < settings_.offspring; ++k) {
+    const std::vector<double>& mother = population_[tournament()].genome;
+    const std::vector<double>& father = population_[tournament()].genome;
+    std::vector<double> child(settings_.genes);
+    for (int i = 0; i < settings_.genes; ++i) {
+      // BLX-α crossover.
+      const double lo = std::min(mother[i], father[i]), hi = std::max(mother[i], father[i]);
+      const double spread = settings_.blx_alpha * (hi - lo);
+      double gene = random_.uniform(lo - spread, hi + spread);
+      // Gaussian mutation.
+      if (random_.uniform() < settings_.mutation_rate) gene += settings_.mutation_sigma_fraction * range * random_.normal();
+      child[i] = std::clamp(gene, settings_.gene_min, settings_.gene_max);
+    }
+    children.push_back(std::move(child));
+  }
+  return children;
+}
+
+int SteadyStateGa::insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) {
+  if (offspring.size() != fitness.size()) throw std::invalid_argument("insert: one fitness per offspring");
+  int replaced = 0;
+  for (std::size_t k = 0; k < offspring.size(); ++k) {
+    const long long id = evaluations_++;
+    auto worst = std::max_element(population_.begin(), population_.end(), [](const Individual& a, const Individual& b) {
+      return rank_value(a.fitness) < rank_value(b.fitness);
+    });
+    if (rank_value(fitness[k]) < rank_value(worst->fitness)) {  // the paper: replace the worst when better
+      *worst = {offspring[k], fitness[k], id};
+      ++replaced;
+    }
+  }
+  ++generation_;
+  return replaced;
+}
+
+nlohmann::json SteadyStateGa::to_json() const {
+  nlohmann::json population = nlohmann::json::array();
+  for (const Individual& i : population_) population.push_back({{"genome", i.genome}, {"fitness", i.fitness}, {"id", i.id}});
+  const Random::State& s = random_.state();
+  // The stream state as decimal strings: JSON numbers do not hold 64-bit words exactly everywhere.
+  return {{"settings", ga::to_json(settings_)},
+          {"seed", std::to_string(seed_)},
+          {"random_state", {std::to_string(s[0]), std::to_string(s[1]), std::to_string(s[2]), std::to_string(s[3])}},
+          {"generation", generation_},
+          {"evaluations", evaluations_},
+          {"population", population}};
+}
+
+SteadyStateGa SteadyStateGa::from_json(const nlohmann::json& j) {
+  try {
+    SteadyStateGa ga(ga_settings_from_json(j.at("settings")), std::stoull(j.at("seed").get<std::string>()));
+    Random::State s;
+    for (int k = 0; k < 4; ++k) s[k] = std::stoull(j.at("random_state").at(k).get<std::string>());
+    ga.random_ = Random::from_state(s);
+    ga.generation_ = j.at("generation").get<int>();
+    ga.evaluations_ = j.at("evaluations").get<long long>();
+    for (const auto& i : j.at("population"))
+      ga.population_.push_back({i.at("genome").get<std::vector<double>>(), i.at("fitness").get<double>(),
+                                i.at("id").get<long long>()});
+    return ga;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(std::string("GA state: ") + e.what());
+  }
+}
+
+}  // namespace eros::ga

@@ -1,0 +1,80 @@
+#pragma once
+// The paper's steady-state GA (Sect. 3.2, Table 4, Fig. 5): a population of real-coded
+// genomes; each generation makes λ offspring by selection, crossover and mutation, and
+// each offspring replaces the worst individual when it is better (λ = 1 is the paper).
+// Operators (the paper's are in an unavailable earlier paper):
+//   parent selection: binary tournament (two distinct random individuals, the fitter wins);
+//   crossover: BLX-α (Eshelman & Schaffer 1993), α = 0.5, each gene uniform in the
+//     parents' interval widened by α times its length on both sides;
+//   mutation: per gene with probability 1/7, add N(0, σ²), σ = 0.1 (h_max − h_min);
+//   genes are clamped to [h_min, h_max].
+// The GA knows genomes and fitness values (lower is better), not physics.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ga/random.hpp"
+
+namespace eros::ga {
+
+struct GaSettings {
+  int population = 16;          ///< Table 4
+  int generations = 500;        ///< Table 4
+  int genes = 7;                ///< S1..S7
+  double gene_min = 1.0;        ///< h_min (READING.md §5)
+  double gene_max = 2.5;        ///< h_max
+  int offspring = 1;            ///< λ per generation; 1 is the paper's SSGA
+  double blx_alpha = 0.5;
+  double mutation_rate = 1.0 / 7;        ///< per gene
+  double mutation_sigma_fraction = 0.1;  ///< σ as a fraction of h_max − h_min
+};
+
+std::string validate(const GaSettings& settings);
+nlohmann::json to_json(const GaSettings& settings);
+GaSettings ga_settings_from_json(const nlohmann::json& j);  ///< throws std::invalid_argument naming a bad field
+
+struct Individual {
+  std::vector<double> genome;
+  double fitness = 0;
+  long long id = 0;  ///< evaluation index within the run
+};
+
+class SteadyStateGa {
+ public:
+  SteadyStateGa(const GaSettings& settings, std::uint64_t seed);
+
+  const GaSettings& settings() const { return settings_; }
+  std::uint64_t seed() const { return seed_; }
+  int generation() const { return generation_; }      ///< 0 until the initial population is in
+  long long evaluations() const { return evaluations_; }
+  const std::vector<Individual>& population() const { return population_; }
+  const Individual& best() const;
+  bool initialised() const { return !population_.empty(); }
+  bool finished() const { return initialised() && generation_ >= settings_.generations; }
+
+  /// The random initial population, uniform in [h_min, h_max]^genes.
+  std::vector<std::vector<double>> initial_genomes();
+  void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness);
+
+  /// λ offspring from the run's own stream.
+  std::vector<std::vector<double>> make_offspring();
+  /// Inserts them in offspring order; counts one generation. Returns how many replaced.
+  int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness);
+
+  /// The whole state (settings, population, generation, stream), for checkpoints.
+  nlohmann::json to_json() const;
+  static SteadyStateGa from_json(const nlohmann::json& state);
+
+ private:
+  int tournament();
+  GaSettings settings_;
+  std::uint64_t seed_;
+  Random random_;
+  std::vector<Individual> population_;
+  int generation_ = 0;
+  long long evaluations_ = 0;
+};
+
+}  // namespace eros::ga
