@@ -42,7 +42,9 @@ int bench_command(int argc, char** argv) {
       ("builds", "Worlds built and destroyed per build-cost repeat",
        cxxopts::value<std::string>()->default_value(std::to_string(defaults.builds_per_repeat)))
       ("episode-seconds", "Length of the timed walking episode (s)",
-       cxxopts::value<std::string>()->default_value(std::to_string(defaults.episode_seconds)));
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.episode_seconds)))
+      ("pool-evaluations", "Evaluations (2 s episodes) per pool-scaling batch",
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.pool_evaluations)));
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
@@ -51,6 +53,7 @@ int bench_command(int argc, char** argv) {
   settings.timed_seconds = number_option(args, "timed-seconds");
   settings.builds_per_repeat = integer_option(args, "builds");
   settings.episode_seconds = number_option(args, "episode-seconds");
+  settings.pool_evaluations = integer_option(args, "pool-evaluations");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
 
@@ -79,6 +82,14 @@ int bench_command(int argc, char** argv) {
                      {"wall_ms", to_json(r.episode.episode_ms)},
                      {"replay_without_controller_ms", to_json(r.episode.replay_ms)},
                      {"controller_overhead_ratio", to_json(r.episode.overhead_ratio)}}},
+                   {"evaluation_pool",
+                    {{"threads", r.pool.threads},
+                     {"evaluations_per_batch", r.pool.evaluations},
+                     {"episode_seconds", 2.0},
+                     {"one_thread_evaluations_per_s", to_json(r.pool.one_thread_eval_per_s)},
+                     {"all_threads_evaluations_per_s", to_json(r.pool.all_threads_eval_per_s)},
+                     {"ratio", to_json(r.pool.ratio)},
+                     {"memory_per_worker_bytes", r.bytes_per_world.median}}},
                    {"world_build_teardown_us", to_json(r.build_teardown_us)},
                    {"bytes_per_world", to_json(r.bytes_per_world)}});
   return 0;

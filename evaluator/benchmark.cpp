@@ -13,6 +13,8 @@ extern "C" std::size_t __sanitizer_get_current_allocated_bytes();  // libasan's 
 
 #include "evaluator/episode.hpp"
 #include "evaluator/fall.hpp"
+#include "evaluator/pool.hpp"
+#include <thread>
 #include "robot_model/posture.hpp"
 
 namespace eros::evaluator {
@@ -89,6 +91,34 @@ EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSet
   return cost;
 }
 
+PoolScaling measure_pool(const robot_model::RobotModel& model, const BenchSettings& settings) {
+  EpisodeSettings episode;
+  episode.seconds = 2.0;
+  std::vector<EvaluationJob> jobs;
+  for (int i = 0; i < settings.pool_evaluations; ++i) {
+    std::vector<double> genome(robot_model::kWeightGroups, 1.0 + 1.5 * (i % 7 + 1) / 8.0);
+    jobs.push_back({genome, &episode, static_cast<std::uint64_t>(i)});
+  }
+  PoolScaling out;
+  out.threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  out.evaluations = settings.pool_evaluations;
+  EvaluationPool one(model, 1), all(model, out.threads);
+  std::vector<double> rate1, rate_all, ratio;
+  for (int r = 0; r < settings.repeats; ++r) {
+    auto start = Clock::now();
+    one.evaluate(jobs);
+    rate1.push_back(settings.pool_evaluations / (microseconds_since(start) * 1e-6));
+    start = Clock::now();
+    all.evaluate(jobs);
+    rate_all.push_back(settings.pool_evaluations / (microseconds_since(start) * 1e-6));
+    ratio.push_back(rate_all.back() / rate1.back());
+  }
+  out.one_thread_eval_per_s = stat_of(rate1);
+  out.all_threads_eval_per_s = stat_of(rate_all);
+  out.ratio = stat_of(ratio);
+  return out;
+}
+
 }  // namespace
 
 std::string validate(const BenchSettings& s) {
@@ -98,6 +128,7 @@ std::string validate(const BenchSettings& s) {
   if (s.builds_per_repeat < 1 || s.builds_per_repeat > 100000) return "builds_per_repeat must be in [1, 100000]";
   if (s.time_steps_s.empty()) return "time_steps_s must not be empty";
   if (!(s.episode_seconds > 0 && s.episode_seconds <= 600)) return "episode_seconds must be in (0, 600]";
+  if (s.pool_evaluations < 1 || s.pool_evaluations > 10000) return "pool_evaluations must be in [1, 10000]";
   for (double dt : s.time_steps_s) {
     engine::WorldSettings w;
     w.time_step_s = dt;
@@ -159,6 +190,9 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
 
   tell("walking episode vs replaying its joint targets");
   result.episode = measure_episode(model, settings);
+
+  tell("evaluation pool: one thread vs all");
+  result.pool = measure_pool(model, settings);
 
   tell("world build + teardown");
   const engine::WorldSettings default_world;

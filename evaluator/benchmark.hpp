@@ -18,6 +18,7 @@ struct BenchSettings {
   int builds_per_repeat = 200;          ///< worlds built and torn down per build-cost repeat
   std::vector<double> time_steps_s = {0.001, 1.0 / 240};
   double episode_seconds = 9.0;         ///< the walking episode timed (the paper's length)
+  int pool_evaluations = 8;             ///< per pool-scaling batch (episodes of 2 s)
   int solver_iterations = 10;
 };
 
@@ -45,8 +46,18 @@ struct EpisodeCost {
   Stat overhead_ratio;  ///< episode / replay − 1, per repeat
 };
 
+/// Throughput of the evaluation pool: the same batch with one thread and with all.
+struct PoolScaling {
+  int threads = 1;              ///< "all": the hardware threads
+  int evaluations = 0;          ///< per batch
+  Stat one_thread_eval_per_s;
+  Stat all_threads_eval_per_s;
+  Stat ratio;                   ///< all / one, per repeat (measured back to back)
+};
+
 struct BenchResult {
   EpisodeCost episode;
+  PoolScaling pool;
   std::vector<StepCost> step_costs;
   Stat build_teardown_us;   ///< one World + Robot built and destroyed
   Stat bytes_per_world;     ///< heap held by one World + Robot after 10 steps

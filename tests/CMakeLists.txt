@@ -16,7 +16,7 @@ target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(eros_tests PRIVATE eros_evaluator Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_definitions(eros_tests PRIVATE
   EROS_BINARY="$<TARGET_FILE:eros>"
-  EROS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  EROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eros_tests eros)
 include(Catch)
 catch_discover_tests(eros_tests)

@@ -138,6 +138,12 @@ std::string write_small_config(const std::string& dir) {
   return path;
 }
 
+// Shell: wait (at most 60 s) until FILE has at least N lines.
+std::string wait_for_lines(const std::string& file, int lines) {
+  return "for i in $(seq 1200); do [ -f " + file + " ] && [ $(wc -l < " + file + ") -ge " + std::to_string(lines) +
+         " ] && break; sleep 0.05; done";
+}
+
 std::string make_temp_dir() {
   char dir[] = "/tmp/eros_evolve_test_XXXXXX";
   REQUIRE(mkdtemp(dir) != nullptr);
@@ -154,8 +160,9 @@ TEST_CASE("eros evolve killed with SIGKILL resumes to the events of an unbroken 
   REQUIRE(reference.size() == 1 + 4 + 1 + 6 * 2 + 1);
   // Kill it part-way (wherever it is), then resume.
   const std::string killed = dir + "/killed.jsonl";
+  // Kill it once it has passed its first checkpoint (wherever it is then), then resume.
   std::system((std::string("(") + EROS_BINARY + " evolve --threads 1 --config " + config + " --out " + killed +
-               " 2>/dev/null & pid=$!; sleep 0.6; kill -9 $pid; wait $pid) 2>/dev/null")
+               " 2>/dev/null & pid=$!; " + wait_for_lines(killed, 8) + "; kill -9 $pid; wait $pid) 2>/dev/null")
                   .c_str());
   const Run resumed = run("evolve --resume " + killed);
   CHECK(resumed.exit_code == 0);
@@ -168,10 +175,11 @@ TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exit
   REQUIRE(run("evolve --threads 2 --config " + config + " --out " + dir + "/unbroken.jsonl").exit_code == 0);
   const std::string path = dir + "/int.jsonl";
   const int status = std::system((std::string("(") + EROS_BINARY + " evolve --threads 2 --config " + config +
-                                  " --out " + path + " 2>/dev/null & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; "
-                                  "exit $?)")
+                                  " --out " + path + " 2>/dev/null & pid=$!; " + wait_for_lines(path, 8) +
+                                  "; kill -INT $pid; wait $pid; exit $?)")
                                      .c_str());
   const auto events = events_without_timing(path);
+  REQUIRE(events.size() >= 8);
   if (events.back()["status"] == "interrupted") {  // it was still running when the signal came
     CHECK(WEXITSTATUS(status) == 130);
     CHECK(events.back()["event"] == "done");
@@ -200,13 +208,14 @@ TEST_CASE("eros evolve rejects bad arguments") {
 }
 
 TEST_CASE("eros bench prints medians and ranges") {
-  const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2");
+  const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2 --pool-evaluations 2");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["standing_step_cost"].size() == 4);
   CHECK(j["world_build_teardown_us"]["median"].get<double>() > 0);
   CHECK(j["bytes_per_world"]["median"].get<double>() > 0);
   CHECK(j["walking_episode"]["wall_ms"]["median"].get<double>() > 0);
+  CHECK(j["evaluation_pool"]["ratio"]["median"].get<double>() > 0);
   CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
 }
 

@@ -23,6 +23,7 @@ TEST_CASE("the benchmark measures every servo mode and step, and the robot stand
   settings.builds_per_repeat = 3;
   settings.time_steps_s = {0.001};
   settings.episode_seconds = 0.2;
+  settings.pool_evaluations = 2;
   const auto r = evaluator::run_benchmark(model, settings);
   REQUIRE(r.step_costs.size() == 2);
   for (const auto& c : r.step_costs) {
@@ -35,6 +36,8 @@ TEST_CASE("the benchmark measures every servo mode and step, and the robot stand
   CHECK(r.build_teardown_us.median > 0);
   CHECK(r.episode.episode_ms.median > 0);
   CHECK(r.episode.replay_ms.median > 0);
+  CHECK(r.pool.one_thread_eval_per_s.median > 0);
+  CHECK(r.pool.ratio.median > 0);
   settings.repeats = 0;
   CHECK_THROWS_WITH(evaluator::run_benchmark(model, settings), Catch::Contains("repeats"));
 }

@@ -2,6 +2,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include <catch2/catch.hpp>
 
@@ -78,6 +80,38 @@ TEST_CASE("events follow the documented shape: run, evaluations, generations, do
       CHECK(e["best_fitness"]["total"].get<double>() <= best);
       best = e["best_fitness"]["total"].get<double>();
     }
+}
+
+TEST_CASE("every event has exactly the fields docs/events.md documents") {
+  // Parse the doc's tables: "### kind" then rows "| field | type | meaning |".
+  std::map<std::string, std::set<std::string>> documented;
+  std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
+  REQUIRE(doc);
+  std::string line, kind;
+  while (std::getline(doc, line)) {
+    if (line.rfind("### ", 0) == 0) kind = line.substr(4);
+    else if (!kind.empty() && line.rfind("| ", 0) == 0) {
+      const std::string field = line.substr(2, line.find(" |", 2) - 2);
+      if (field != "field" && field.find("---") == std::string::npos) documented[kind].insert(field);
+    }
+  }
+  REQUIRE(documented.size() == 4);
+  const std::string path = temp_path("fields.jsonl");
+  {
+    evaluator::EvaluationPool pool(eros_model(), 2);
+    evaluator::Evolution evolution(eros_model(), pool, small(), path);
+    evolution.run();
+  }
+  std::map<std::string, int> seen;
+  for (const auto& e : read_events(path, false)) {
+    const std::string kind = e["event"];
+    INFO(kind);
+    std::set<std::string> keys;
+    for (const auto& [key, value] : e.items()) keys.insert(key);
+    CHECK(keys == documented[kind]);
+    ++seen[kind];
+  }
+  CHECK(seen.size() == 4);
 }
 
 TEST_CASE("same seed, one or two threads: identical events apart from timing") {
