@@ -5,6 +5,7 @@
 
 #include "cli/common.hpp"
 #include "evaluator/episode.hpp"
+#include "evaluator/events.hpp"
 #include "evaluator/settings_json.hpp"
 #include "robot_model/cpg_analysis.hpp"
 
@@ -56,26 +57,6 @@ std::vector<KeyPoint> key_points(const robot_model::RobotModel& model) {
 }
 
 }  // namespace
-
-nlohmann::json episode_json(const evaluator::EpisodeResult& r) {
-  const evaluator::Fitness& f = r.fitness;
-  return {{"genome", r.genome},
-          {"fitness",
-           {{"total", f.total},
-            {"tilt_pitch", f.tilt_pitch},
-            {"tilt_roll", f.tilt_roll},
-            {"velocity_shortfall", f.velocity_shortfall},
-            {"heading_change", f.heading_change},
-            {"fall_penalty", f.fall_penalty}}},
-          {"mean_velocity_mps", r.mean_velocity_mps},
-          {"distance_m", r.distance_m},
-          {"lateral_drift_m", r.lateral_drift_m},
-          {"fell", r.fell},
-          {"fall_time_s", r.fall_time_s ? nlohmann::json(*r.fall_time_s) : nlohmann::json(nullptr)},
-          {"valid", r.valid},
-          {"reason", r.reason},
-          {"sim_seconds", r.sim_seconds}};
-}
 
 int eval_command(int argc, char** argv) {
   cxxopts::Options options("eros eval", "Run one walking episode and print one JSON line");
@@ -162,7 +143,7 @@ int eval_command(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   const evaluator::EpisodeResult r = evaluator::run_episode(model, genome, settings, trace);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json out = episode_json(r);
+  nlohmann::json out = evaluator::result_fields(r);
   // The CPG alone, without the body: does this genome make it oscillate?
   const robot_model::CpgOscillation cpg = robot_model::analyse_cpg(
       robot_model::MatsuokaNetwork::eros(settings.walking.oscillator), genome, 12.0, settings.world.time_step_s);

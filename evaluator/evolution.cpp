@@ -103,10 +103,7 @@ Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool
   nlohmann::json checkpoint;
   try {
     checkpoint = nlohmann::json::parse(file);
-    const EvolutionSettings settings = apply_config(EvolutionSettings{}, [&] {
-      nlohmann::json c = checkpoint.at("settings");
-      return c;
-    }());
+    const EvolutionSettings settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
     Evolution evolution(model, pool, settings, events_path, checkpoint.at("events_bytes").get<std::uint64_t>());
     for (const auto& state : checkpoint.at("runs")) evolution.runs_.push_back(ga::SteadyStateGa::from_json(state));
     for (const auto& run : checkpoint.at("details")) {
@@ -157,8 +154,8 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
                                     const std::vector<std::vector<std::vector<double>>>& genomes,
                                     std::vector<std::vector<double>>& fitness) {
   struct Slot {
-    int run_id;
-    std::size_t k;
+    std::size_t r;  ///< position in run_ids
+    std::size_t k;  ///< offspring number
     long long index;
   };
   std::vector<EvaluationJob> jobs;
@@ -168,7 +165,7 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
     for (std::size_t k = 0; k < genomes[r].size(); ++k) {
       const long long index = run.evaluations() + static_cast<long long>(k);
       jobs.push_back({genomes[r][k], &settings_.episode, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index))});
-      slots.push_back({run_ids[r], k, index});
+      slots.push_back({r, k, index});
     }
   }
   const std::vector<EvaluationOutcome> outcomes = pool_.evaluate(jobs);
@@ -178,19 +175,18 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
   // Written in run and offspring order, whatever order the threads finished in.
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     const Slot& slot = slots[j];
+    const int run_id = run_ids[slot.r];
     const EvaluationOutcome& o = outcomes[j];
-    const std::size_t r = static_cast<std::size_t>(
-        std::find(run_ids.begin(), run_ids.end(), slot.run_id) - run_ids.begin());
-    fitness[r][slot.k] = o.result.fitness.total;
+    fitness[slot.r][slot.k] = o.result.fitness.total;
     nlohmann::json event = {{"event", "evaluation"},
-                            {"run_id", slot.run_id},
-                            {"generation", runs_[slot.run_id].initialised() ? runs_[slot.run_id].generation() + 1 : 0},
+                            {"run_id", run_id},
+                            {"generation", runs_[run_id].initialised() ? runs_[run_id].generation() + 1 : 0},
                             {"index", slot.index},
                             {"seed", std::to_string(o.seed)}};
     event.update(result_fields(o.result));
     event["genome"] = jobs[j].genome;
     event["wall_ms"] = o.wall_ms;
-    details_[slot.run_id][slot.index] = {{"fitness", event["fitness"]},
+    details_[run_id][slot.index] = {{"fitness", event["fitness"]},
                                          {"distance_m", o.result.distance_m},
                                          {"fell", o.result.fell}};
     events_.write(event);

@@ -1,8 +1,20 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds eros (Release) and runs the main job on its defaults.
-# For now the main job is `eros stand`: the EROS body holding its standing posture.
+# Installs what is missing, builds eros (Release) and runs the main job on its defaults:
+# the paper's evolution (SSGA, population 16, 500 generations, 9 s episodes, seed 1).
+# Writes results/raw/evolution.jsonl (events), its checkpoint, and results/raw/fig8.png.
+# An unfinished evolution there (killed, interrupted) is resumed instead of restarted.
+# Extra arguments go to `eros evolve` for a new evolution (e.g. --seed 3 --runs 5).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 eros_install_packages
 eros_build "$EROS_ROOT/build" -DCMAKE_BUILD_TYPE=Release >&2
-"$EROS_ROOT/build/eros" stand "$@"
+out="$EROS_ROOT/results/raw/evolution.jsonl"
+mkdir -p "$(dirname "$out")"
+if [ $# -eq 0 ] && [ -f "$out.checkpoint.json" ] && ! tail -n 1 "$out" | grep -q '"status":"finished"'; then
+  echo "eros: resuming the unfinished evolution in $out" >&2
+  "$EROS_ROOT/build/eros" evolve --resume "$out"
+else
+  "$EROS_ROOT/build/eros" evolve --out "$out" "$@"
+fi
+/usr/bin/python3 "$EROS_ROOT/scripts/plot_fitness.py" "$out" --out "$EROS_ROOT/results/raw/fig8.png"
+tail -n 1 "$out"
