@@ -1,5 +1,9 @@
 #include "evaluator/events.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -27,6 +31,14 @@ nlohmann::json result_fields(const EpisodeResult& r) {
 }
 
 EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
+  const std::string lock_path = path + ".lock";
+  lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw std::runtime_error("cannot create the lock file '" + lock_path + "'");
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw std::runtime_error("another process is writing the events file '" + path + "' (it holds '" + lock_path + "')");
+  }
   std::error_code error;
   if (keep_bytes == 0) {
     std::ofstream create(path, std::ios::trunc);
@@ -43,6 +55,15 @@ EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : pa
   out_.open(path, std::ios::app | std::ios::binary);
   if (!out_) throw std::runtime_error("cannot append to the events file '" + path + "'");
   bytes_ = keep_bytes;
+}
+
+EventWriter::~EventWriter() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+}
+
+EventWriter::EventWriter(EventWriter&& other) noexcept
+    : path_(std::move(other.path_)), out_(std::move(other.out_)), bytes_(other.bytes_), lock_fd_(other.lock_fd_) {
+  other.lock_fd_ = -1;
 }
 
 void EventWriter::write(nlohmann::json event) {

@@ -25,8 +25,14 @@ nlohmann::json result_fields(const EpisodeResult& r);
 class EventWriter {
  public:
   /// Opens `path` for appending after truncating it to `keep_bytes` (0: a new file).
-  /// Throws std::runtime_error naming the file when it cannot be opened.
+  /// Holds an exclusive lock on `path`.lock while it lives, so that a second process
+  /// cannot write the same file. Throws std::runtime_error naming the file when it cannot
+  /// be opened or is locked.
   EventWriter(const std::string& path, std::uint64_t keep_bytes);
+  ~EventWriter();
+  EventWriter(const EventWriter&) = delete;
+  EventWriter& operator=(const EventWriter&) = delete;
+  EventWriter(EventWriter&& other) noexcept;
   /// Writes one event line (adds "schema") and flushes it.
   void write(nlohmann::json event);
   /// Bytes in the file after the last write.
@@ -37,6 +43,7 @@ class EventWriter {
   std::string path_;
   std::ofstream out_;
   std::uint64_t bytes_ = 0;
+  int lock_fd_ = -1;
 };
 
 /// Removes the timing fields from an event (recursively), for comparisons.

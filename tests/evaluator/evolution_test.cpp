@@ -162,6 +162,14 @@ TEST_CASE("an interrupted evolution resumes to the events of an unbroken one") {
   CHECK(read_events(path) == reference);
 }
 
+TEST_CASE("two writers cannot share one events file") {
+  const std::string path = temp_path("locked.jsonl");
+  evaluator::EventWriter first(path, 0);
+  CHECK_THROWS_WITH(evaluator::EventWriter(path, 0), Catch::Contains("another process is writing"));
+  first.write({{"event", "run"}});
+  CHECK(read_events(path).size() == 1);  // the refused second writer did not truncate it
+}
+
 TEST_CASE("resume without a checkpoint is a clear error") {
   evaluator::EvaluationPool pool(eros_model(), 1);
   CHECK_THROWS_WITH(evaluator::Evolution::resume(eros_model(), pool, temp_path("never-written.jsonl")),
