@@ -7,6 +7,7 @@
 
 #include "cli/common.hpp"
 #include "evaluator/benchmark.hpp"
+#include "evaluator/events.hpp"
 
 namespace eros::cli {
 namespace {
@@ -21,14 +22,6 @@ std::string cpu_model() {
   return "unknown";
 }
 
-std::string utc_now() {
-  const std::time_t now = std::time(nullptr);
-  std::tm utc{};
-  gmtime_r(&now, &utc);
-  char text[32];
-  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
-  return text;
-}
 
 }  // namespace
 
@@ -69,7 +62,7 @@ int bench_command(int argc, char** argv) {
                      {"steps_per_s", to_json(c.steps_per_s)},
                      {"us_per_9s_episode_median", c.us_per_step.median * 9.0 / c.time_step_s},
                      {"stood", c.stood}});
-  print_json_line({{"date_utc", utc_now()},
+  print_json_line({{"date_utc", evaluator::utc_now()},
                    {"cpu", cpu_model()},
                    {"hardware_threads", std::thread::hardware_concurrency()},
                    {"bullet_precision", evaluator::bullet_precision()},

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -72,6 +73,15 @@ void EventWriter::write(nlohmann::json event) {
   out_ << line << std::flush;
   if (!out_) throw std::runtime_error("write to the events file '" + path_ + "' failed");
   bytes_ += line.size();
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
 }
 
 nlohmann::json without_timing(nlohmann::json event) {

@@ -46,6 +46,9 @@ class EventWriter {
   int lock_fd_ = -1;
 };
 
+/// The current time as ISO 8601 UTC ("2026-12-13T23:06:47Z").
+std::string utc_now();
+
 /// Removes the timing fields from an event (recursively), for comparisons.
 nlohmann::json without_timing(nlohmann::json event);
 

@@ -6,16 +6,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_support.hpp"
+
 #include "robot_model/cpg_analysis.hpp"
 
 using namespace eros;
 
 namespace {
 
-const robot_model::RobotModel& eros_model() {
-  static const robot_model::RobotModel model = robot_model::load_robot_model(robot_model::default_urdf_path());
-  return model;
-}
+using eros::test::eros_model;
 
 }  // namespace
 

@@ -7,14 +7,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_support.hpp"
+
 using namespace eros;
 
 namespace {
 
-const robot_model::RobotModel& eros_model() {
-  static const robot_model::RobotModel model = robot_model::load_robot_model(robot_model::default_urdf_path());
-  return model;
-}
+using eros::test::eros_model;
 
 // Short episodes keep these tests quick; everything else is the paper's setting.
 evaluator::EvolutionSettings small(int offspring = 1) {

@@ -4,13 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_support.hpp"
+
 using namespace eros;
 
 namespace {
-const robot_model::RobotModel& eros_model() {
-  static const robot_model::RobotModel model = robot_model::load_robot_model(robot_model::default_urdf_path());
-  return model;
-}
+using eros::test::eros_model;
 }  // namespace
 
 TEST_CASE("the robot stands for 10 s on its soles, with either servo") {

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_support.hpp"
+
 #include "robot_model/posture.hpp"
 
 using namespace eros;
@@ -13,10 +15,7 @@ using robot_model::ServoSettings;
 
 namespace {
 
-const robot_model::RobotModel& eros_model() {
-  static const robot_model::RobotModel model = robot_model::load_robot_model(robot_model::default_urdf_path());
-  return model;
-}
+using eros::test::eros_model;
 
 Eigen::Matrix3d rotation(double yaw, double pitch, double roll) {
   return (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
