@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(robot_model)
+add_subdirectory(rnn)
 add_subdirectory(ga)
 add_subdirectory(evaluator)
 add_subdirectory(cli)
