@@ -5,6 +5,7 @@ add_executable(eros_tests
   robot_model/robot_test.cpp
   robot_model/runge_kutta_gill_test.cpp
   robot_model/matsuoka_network_test.cpp
+  robot_model/sensor_feedback_test.cpp
   evaluator/stand_test.cpp
   evaluator/benchmark_test.cpp
   evaluator/fitness_test.cpp
