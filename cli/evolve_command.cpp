@@ -44,7 +44,8 @@ int evolve_command(int argc, char** argv) {
        cxxopts::value<std::string>())
       ("out", "Events file (JSON lines); its checkpoint is OUT.checkpoint.json",
        cxxopts::value<std::string>()->default_value("evolution.jsonl"))
-      ("resume", "Continue the evolution of this events file from its checkpoint", cxxopts::value<std::string>());
+      ("resume", "Continue the evolution of this events file from its checkpoint", cxxopts::value<std::string>())
+      ("overwrite", "Replace an existing events file (without it, an existing --out is refused)");
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
@@ -88,6 +89,9 @@ int evolve_command(int argc, char** argv) {
   evaluator::EvaluationPool pool(model, threads);
 
   const std::string out = resuming ? string_option(args, "resume") : string_option(args, "out");
+  if (!resuming && std::filesystem::exists(out) && !args.count("overwrite"))
+    throw UsageError("'" + out + "' exists: continue it with --resume " + out +
+                     ", choose another --out, or pass --overwrite to replace it");
   if (!resuming) {
     const auto parent = std::filesystem::path(out).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent);

@@ -198,6 +198,7 @@ TEST_CASE("eros evolve rejects bad arguments") {
       {"evolve --config /nonexistent.json", "/nonexistent.json"},
       {"evolve --resume /nonexistent/run.jsonl", "no checkpoint"},
       {"evolve --resume x.jsonl --seed 3", "drop --seed"},
+      {"evolve --out /dev/null", "exists: continue it with --resume"},
   };
   for (const auto& [arguments, expected] : cases) {
     INFO(arguments);
