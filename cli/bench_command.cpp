@@ -1,6 +1,5 @@
 #include <unistd.h>
 
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <thread>

@@ -45,13 +45,7 @@ struct StandingRobot {
     p.joint_angles_rad = robot_model::standing_posture(model);
     return p;
   }
-  void step(long long steps) {
-    for (long long i = 0; i < steps; ++i) {
-      robot.apply_servos();
-      world.step();
-      robot.after_step();
-    }
-  }
+  void step(long long steps) { robot.step(static_cast<int>(steps)); }
 };
 
 EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSettings& settings) {
@@ -77,9 +71,7 @@ EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSet
       robot_model::Robot robot(world, model, episode.servos, placement);
       for (const auto& tick : targets) {
         robot.set_joint_targets(tick);
-        robot.apply_servos();
-        world.step();
-        robot.after_step();
+        robot.step();
       }
     }
     replay.push_back(microseconds_since(start) / 1000);

@@ -79,11 +79,7 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
     controller.targets(t, tick_s, cpg, sensors, controller_state, targets);
     robot.set_joint_targets(targets);
     if (trace) trace({t, sensors, cpg, robot.joint_targets(), robot});
-    for (int s = 0; s < substeps; ++s) {
-      robot.apply_servos();
-      world.step();
-      robot.after_step();
-    }
+    robot.step(substeps);
     robot.read_sensors(sensors);
     result.sim_seconds = world.time_s();
     if (!sensors.torso_position_m.allFinite() || !(sensors.torso_velocity_mps.norm() < settings.runaway_speed_mps) ||

@@ -1,8 +1,6 @@
 #include "evaluator/evolution.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>

@@ -33,9 +33,7 @@ StandResult run_stand(const robot_model::RobotModel& model, const StandSettings&
   result.torso_height_start_m = result.torso_height_min_m = result.torso_height_max_m = sensors.torso_position_m.z();
   long long averaged = 0;
   for (long long step = 0; step < steps; ++step) {
-    robot.apply_servos();
-    world.step();
-    robot.after_step();
+    robot.step();
     robot.read_sensors(sensors);
     result.sim_seconds = world.time_s();
     const double height = sensors.torso_position_m.z();

@@ -202,6 +202,14 @@ void Robot::apply_servos() {
   }
 }
 
+void Robot::step(int physics_steps) {
+  for (int i = 0; i < physics_steps; ++i) {
+    apply_servos();
+    world_.step();
+    after_step();
+  }
+}
+
 void Robot::after_step() {
   const Eigen::Vector3d velocity = eig(body_->getBaseVel());
   torso_acceleration_world_ = (velocity - previous_torso_velocity_) / world_.settings().time_step_s;

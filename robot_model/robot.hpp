@@ -70,10 +70,9 @@ class Robot {
   void set_joint_targets(const std::vector<double>& targets_rad);
   const std::vector<double>& joint_targets() const { return targets_; }
 
-  /// Call before every World::step(): Bullet clears applied torques after each step.
-  void apply_servos();
-  /// Call after every World::step(): updates what the accelerometer needs.
-  void after_step();
+  /// Advances the world by `physics_steps` fixed steps, driving the servos before each
+  /// (Bullet clears applied torques after a step) and updating the accelerometer after.
+  void step(int physics_steps = 1);
 
   SensorReadings read_sensors() const;
   void read_sensors(SensorReadings& out) const;  ///< reuses out's storage
@@ -87,6 +86,8 @@ class Robot {
                        const Eigen::Vector3d& linear_velocity_mps, const Eigen::Vector3d& angular_velocity_rad_s);
 
  private:
+  void apply_servos();
+  void after_step();
   engine::World& world_;
   const RobotModel& model_;
   ServoSettings servos_;

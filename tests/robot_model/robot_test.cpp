@@ -23,14 +23,6 @@ Eigen::Matrix3d rotation(double yaw, double pitch, double roll) {
       .toRotationMatrix();
 }
 
-void step(engine::World& world, Robot& robot, int steps) {
-  for (int i = 0; i < steps; ++i) {
-    robot.apply_servos();
-    world.step();
-    robot.after_step();
-  }
-}
-
 }  // namespace
 
 TEST_CASE("tilt of a rotation matrix: pitch forward positive, roll to the right positive") {
@@ -67,7 +59,7 @@ TEST_CASE("the gyro reads an imposed angular velocity in the torso frame") {
   robot.set_torso_state({0, 0, 1}, world_from_body, Eigen::Vector3d::Zero(), world_from_body * omega_body);
   const Eigen::Vector3d read = robot.read_sensors().torso_angular_velocity_rad_s;
   CHECK((read - omega_body).norm() < 1e-9);
-  step(world, robot, 1);  // one 1 ms step in free flight changes it little
+  robot.step(1);  // one 1 ms step in free flight changes it little
   CHECK((robot.read_sensors().torso_angular_velocity_rad_s - omega_body).norm() < 1e-2);
 }
 
@@ -75,7 +67,7 @@ TEST_CASE("the accelerometer reads free fall as zero and rest as +g up") {
   engine::World world(engine::WorldSettings{});
   Robot robot(world, eros_model(), ServoSettings{}, {});
   robot.set_torso_state({0, 0, 2}, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  step(world, robot, 20);
+  robot.step(20);
   CHECK(robot.read_sensors().torso_acceleration_mps2.norm() < 0.05);
   CHECK(robot.read_sensors().torso_velocity_mps.z() == Approx(-9.81 * 0.020).epsilon(1e-3));
 }
@@ -96,7 +88,7 @@ TEST_CASE("every joint tracks its target, with either servo") {
       targets[j] = std::clamp(0.3, joint.lower_rad + 0.1, joint.upper_rad - 0.1);  // knee: -0.1
     }
     robot.set_joint_targets(targets);
-    step(world, robot, 1000);
+    robot.step(1000);
     const auto s = robot.read_sensors();
     for (std::size_t j = 0; j < targets.size(); ++j) {
       INFO(eros_model().joints()[j].name);
