@@ -94,4 +94,11 @@ robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args) {
 
 void print_json_line(const nlohmann::json& value) { std::cout << value.dump() << '\n' << std::flush; }
 
+bool on_off_option(const cxxopts::ParseResult& args, const std::string& name) {
+  const std::string value = string_option(args, name);
+  if (value == "on") return true;
+  if (value == "off") return false;
+  throw UsageError("--" + name + ": expected 'on' or 'off', got '" + value + "'");
+}
+
 }  // namespace eros::cli

@@ -35,6 +35,8 @@ robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);
 double number_option(const cxxopts::ParseResult& args, const std::string& name);
 int integer_option(const cxxopts::ParseResult& args, const std::string& name);
 std::string string_option(const cxxopts::ParseResult& args, const std::string& name);
+/// "on" → true, "off" → false, anything else a UsageError naming the option.
+bool on_off_option(const cxxopts::ParseResult& args, const std::string& name);
 
 /// Writes one JSON object as one line on stdout and flushes.
 void print_json_line(const nlohmann::json& value);

@@ -63,6 +63,7 @@ int eval_command(int argc, char** argv) {
   options.add_options()
       ("genome", "S1..S7, comma-separated (default: the project's default walking genome)", cxxopts::value<std::string>())
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
+      ("sls", "Stability learning system: on or off (default off; docs/sls.md)", cxxopts::value<std::string>())
       ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
       ("settings", "Episode settings to override: a JSON object, inline or @FILE (see docs/controller.md)",
        cxxopts::value<std::string>());
@@ -90,6 +91,8 @@ int eval_command(int argc, char** argv) {
       throw UsageError(std::string("--settings: ") + e.what());
     }
   }
+  // --sls is applied after --settings: the flag says what runs.
+  if (args.count("sls")) settings.sls.enabled = on_off_option(args, "sls");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   robot_model::Genome genome = evaluator::default_genome();
   if (args.count("genome")) {
@@ -124,6 +127,8 @@ int eval_command(int argc, char** argv) {
       nlohmann::json theta = nlohmann::json::array();
       for (int n = 1; n <= robot_model::kCpgJoints; ++n) theta.push_back(t.cpg.joint_signal(n));
       const auto& s = t.sensors;
+      nlohmann::json sls = nullptr;
+      if (t.sls) sls = {{"q", t.sls->gains()}, {"input", t.sls->normalised()}, {"error", t.sls->error()}};
       trace_file << nlohmann::json({{"t", t.time_s},
                                     {"torso_position_m", vec(s.torso_position_m)},
                                     {"torso_pitch_rad", s.torso_pitch_rad},
@@ -134,7 +139,9 @@ int eval_command(int argc, char** argv) {
                                     {"theta", theta},
                                     {"target_rad", t.targets_rad},
                                     {"angle_rad", s.joint_angle_rad},
-                                    {"key_points_m", where}})
+                                    {"key_points_m", where},
+                                    {"push_force_n", vec(t.push_force_n)},
+                                    {"sls", sls}})
                         .dump()
                  << '\n';
     };

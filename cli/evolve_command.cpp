@@ -38,8 +38,8 @@ int evolve_command(int argc, char** argv) {
       ("offspring", "Offspring per generation, evaluated in parallel (paper: 1)", cxxopts::value<std::string>())
       ("runs", "Independent runs sharing the pool", cxxopts::value<std::string>())
       ("threads", "Worker threads (default: all hardware threads)", cxxopts::value<std::string>()->default_value("0"))
-      ("sls", "Stability learning system during evolution: off (the paper's first stage)",
-       cxxopts::value<std::string>()->default_value("off"))
+      ("sls", "Stability learning system during evolution: on or off (default off: the paper's first stage)",
+       cxxopts::value<std::string>())
       ("config", "Settings file (JSON: seed, runs, ga {...}, episode {...}); flags override it",
        cxxopts::value<std::string>())
       ("out", "Events file (JSON lines); its checkpoint is OUT.checkpoint.json",
@@ -50,13 +50,11 @@ int evolve_command(int argc, char** argv) {
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
-  if (string_option(args, "sls") != "off")
-    throw UsageError("--sls: only 'off' is available (the stability learning system is not built yet)");
   const int threads = integer_option(args, "threads");
   if (threads < 0 || threads > 1024) throw UsageError("--threads must be in [0, 1024] (0: all hardware threads)");
   const bool resuming = args.count("resume") > 0;
   if (resuming)
-    for (const char* flag : {"seed", "generations", "population", "offspring", "runs", "config"})
+    for (const char* flag : {"seed", "generations", "population", "offspring", "runs", "config", "sls"})
       if (args.count(flag)) throw UsageError(std::string("--resume takes its settings from the checkpoint; drop --") + flag);
 
   evaluator::EvolutionSettings settings;
@@ -83,6 +81,7 @@ int evolve_command(int argc, char** argv) {
     if (args.count("population")) settings.ga.population = integer_option(args, "population");
     if (args.count("offspring")) settings.ga.offspring = integer_option(args, "offspring");
     if (args.count("runs")) settings.runs = integer_option(args, "runs");
+    if (args.count("sls")) settings.episode.sls.enabled = on_off_option(args, "sls");
     if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   }
   const robot_model::RobotModel model = load_model(args);

@@ -20,6 +20,8 @@ std::string validate(const EpisodeSettings& s) {
   if (s.physics_steps_per_control_tick < 1 || s.physics_steps_per_control_tick > 1000)
     return "physics_steps_per_control_tick must be in [1, 1000]";
   if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
+  if (std::string why = validate(s.sls); !why.empty()) return why;
+  if (std::string why = validate(s.disturbance); !why.empty()) return why;
   return {};
 }
 
@@ -72,13 +74,33 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
   double previous_yaw = sensors.torso_yaw_rad;
   std::vector<double> targets;
   robot_model::WalkingController::State controller_state;
+  // The controller and the SLS read `seen` (with noise, if any); the metrics use `sensors`.
+  robot_model::SensorReadings seen = sensors;
+  SensorNoise noise(settings.disturbance);
+  const std::vector<Push> pushes = push_schedule(settings.disturbance, settings.seconds);
+  std::optional<StabilityLearner> sls;
+  if (settings.sls.enabled) sls.emplace(settings.sls, tick_s);
+  Oscillation sums;
+  long long measured_ticks = 0;
 
   for (long long tick = 0; tick < ticks; ++tick) {
     const double t = static_cast<double>(tick) * tick_s;
     cpg.step(tick_s);
-    controller.targets(t, tick_s, cpg, sensors, controller_state, targets);
+    if (noise.active()) {
+      seen = sensors;
+      noise.apply(seen);
+    }
+    const robot_model::SensorReadings& read = noise.active() ? seen : sensors;
+    controller.targets(t, tick_s, cpg, read, controller_state, targets);
+    if (sls) {
+      sls->observe(read);
+      const double ramp = controller.ramp(t);  // feedback grows with the gait, as the fixed feedback does not need to
+      for (int n = 1; n <= robot_model::kCpgJoints; ++n) targets[controller.joint_of(n)] += ramp * sls->correction(n);
+    }
     robot.set_joint_targets(targets);
-    if (trace) trace({t, sensors, cpg, robot.joint_targets(), robot});
+    const Eigen::Vector3d push = push_force_at(pushes, t);
+    robot.set_torso_external_force(push);
+    if (trace) trace({t, sensors, cpg, robot.joint_targets(), robot, sls ? &*sls : nullptr, push});
     robot.step(substeps);
     robot.read_sensors(sensors);
     result.sim_seconds = world.time_s();
@@ -92,6 +114,11 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
     yaw_change = std::remainder(yaw_change, 2 * std::numbers::pi);  // unwrap
     previous_yaw = sensors.torso_yaw_rad;
     fitness.add_tick(tick_s, sensors.torso_pitch_rad, sensors.torso_roll_rad, yaw_change);
+    sums.rms_pitch_rad += sensors.torso_pitch_rad * sensors.torso_pitch_rad;
+    sums.rms_roll_rad += sensors.torso_roll_rad * sensors.torso_roll_rad;
+    sums.rms_pitch_rate_rad_s += std::pow(sensors.torso_angular_velocity_rad_s.y(), 2);
+    sums.rms_roll_rate_rad_s += std::pow(sensors.torso_angular_velocity_rad_s.x(), 2);
+    ++measured_ticks;
     if (has_fallen(settings.fall, sensors.torso_position_m.z(), start.z(), sensors.torso_pitch_rad,
                    sensors.torso_roll_rad)) {
       result.fell = true;
@@ -102,6 +129,12 @@ EpisodeResult run_episode(const robot_model::RobotModel& model, const robot_mode
   result.distance_m = sensors.torso_position_m.x() - start.x();
   result.lateral_drift_m = sensors.torso_position_m.y() - start.y();
   result.mean_velocity_mps = result.distance_m / settings.seconds;
+  if (measured_ticks > 0) {
+    const double n = static_cast<double>(measured_ticks);
+    result.oscillation = {std::sqrt(sums.rms_pitch_rad / n), std::sqrt(sums.rms_roll_rad / n),
+                          std::sqrt(sums.rms_pitch_rate_rad_s / n), std::sqrt(sums.rms_roll_rate_rad_s / n)};
+  }
+  if (sls) result.sls = SlsOutcome{sls->gains(), sls->mean_error(), sls->learning_steps()};
   if (!result.valid) {
     result.fitness = FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
     return result;

@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "engine/world.hpp"
+#include "evaluator/disturbance.hpp"
 #include "evaluator/fall.hpp"
 #include "evaluator/fitness.hpp"
+#include "evaluator/stability_learning.hpp"
 #include "robot_model/robot.hpp"
 #include "robot_model/walking_controller.hpp"
 
@@ -29,8 +31,10 @@ struct EpisodeSettings {
   FitnessSettings fitness;
   FallCriteria fall;
   GeneRange genes;
-  int physics_steps_per_control_tick = 1;
-  double runaway_speed_mps = 50;  ///< a torso faster than this means the simulation diverged  ///< the CPG and controller run every this many physics steps
+  StabilitySettings sls;              ///< the stability learning system (off by default)
+  DisturbanceSettings disturbance;    ///< pushes and sensor noise (none by default)
+  int physics_steps_per_control_tick = 1;  ///< the CPG and controller run every this many physics steps
+  double runaway_speed_mps = 50;  ///< a torso faster than this means the simulation diverged
 };
 
 std::string validate(const EpisodeSettings& settings);
@@ -39,6 +43,19 @@ std::string validate_genome(const std::vector<double>& genome, const GeneRange& 
 
 /// The project's documented default walking genome (docs/controller.md).
 robot_model::Genome default_genome();
+
+/// How much the torso rocks: RMS over the episode's ticks (until a fall), true sensor values.
+struct Oscillation {
+  double rms_pitch_rad = 0, rms_roll_rad = 0;
+  double rms_pitch_rate_rad_s = 0, rms_roll_rate_rad_s = 0;
+};
+
+/// What the SLS ended an episode with.
+struct SlsOutcome {
+  StabilityLearner::Channels final_gains{};  ///< q, Table 2 order
+  double mean_error = 0;                     ///< mean ½ Σ (d − S)² over the learning steps
+  long long learning_steps = 0;
+};
 
 struct EpisodeResult {
   robot_model::Genome genome{};
@@ -51,6 +68,8 @@ struct EpisodeResult {
   bool valid = true;
   std::string reason;            ///< why not valid
   double sim_seconds = 0;
+  Oscillation oscillation;
+  std::optional<SlsOutcome> sls;  ///< set when the SLS ran
 };
 
 /// What a trace line holds: one control tick.
@@ -60,6 +79,8 @@ struct TickTrace {
   const robot_model::MatsuokaState& cpg;
   const std::vector<double>& targets_rad;
   const robot_model::Robot& robot;
+  const StabilityLearner* sls;      ///< null when the SLS is off
+  const Eigen::Vector3d& push_force_n;
 };
 using TraceSink = std::function<void(const TickTrace&)>;
 

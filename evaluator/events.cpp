@@ -28,7 +28,16 @@ nlohmann::json result_fields(const EpisodeResult& r) {
           {"fall_time_s", r.fall_time_s ? nlohmann::json(*r.fall_time_s) : nlohmann::json(nullptr)},
           {"valid", r.valid},
           {"reason", r.reason},
-          {"sim_seconds", r.sim_seconds}};
+          {"sim_seconds", r.sim_seconds},
+          {"oscillation",
+           {{"rms_pitch_rad", r.oscillation.rms_pitch_rad},
+            {"rms_roll_rad", r.oscillation.rms_roll_rad},
+            {"rms_pitch_rate_rad_s", r.oscillation.rms_pitch_rate_rad_s},
+            {"rms_roll_rate_rad_s", r.oscillation.rms_roll_rate_rad_s}}},
+          {"sls", r.sls ? nlohmann::json{{"final_q", r.sls->final_gains},
+                                         {"mean_error", r.sls->mean_error},
+                                         {"learning_steps", r.sls->learning_steps}}
+                        : nlohmann::json(nullptr)}};
 }
 
 EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {

@@ -50,13 +50,38 @@ std::map<std::string, double*> numeric_fields(EpisodeSettings& s) {
       {"fall.max_tilt_rad", &s.fall.max_tilt_rad},
       {"genes.min", &s.genes.min},
       {"genes.max", &s.genes.max},
+      {"sls.tilt_scale_rad", &s.sls.tilt_scale_rad},
+      {"sls.rate_scale_rad_s", &s.sls.rate_scale_rad_s},
+      {"sls.sole_scale_n", &s.sls.sole_scale_n},
+      {"sls.input_clip", &s.sls.input_clip},
+      {"sls.pitch_tilt_gain_rad", &s.sls.pitch_tilt_gain_rad},
+      {"sls.roll_tilt_gain_rad", &s.sls.roll_tilt_gain_rad},
+      {"sls.pitch_rate_gain_rad", &s.sls.pitch_rate_gain_rad},
+      {"sls.roll_rate_gain_rad", &s.sls.roll_rate_gain_rad},
+      {"sls.sole_gain_rad", &s.sls.sole_gain_rad},
+      {"sls.learning_period_s", &s.sls.learning_period_s},
+      {"sls.eta_w", &s.sls.eta_w},
+      {"sls.eta_v", &s.sls.eta_v},
+      {"sls.eta_u", &s.sls.eta_u},
+      {"sls.initial_weight_range", &s.sls.initial_weight_range},
+      {"disturbance.push_force_n", &s.disturbance.push_force_n},
+      {"disturbance.push_duration_s", &s.disturbance.push_duration_s},
+      {"disturbance.push_start_s", &s.disturbance.push_start_s},
+      {"disturbance.tilt_noise_rad", &s.disturbance.tilt_noise_rad},
+      {"disturbance.rate_noise_rad_s", &s.disturbance.rate_noise_rad_s},
+      {"disturbance.sole_noise_n", &s.disturbance.sole_noise_n},
   };
 }
 
 std::map<std::string, int*> integer_fields(EpisodeSettings& s) {
   return {{"world.solver_iterations", &s.world.solver_iterations},
-          {"physics_steps_per_control_tick", &s.physics_steps_per_control_tick}};
+          {"physics_steps_per_control_tick", &s.physics_steps_per_control_tick},
+          {"sls.seed", &s.sls.seed},
+          {"disturbance.seed", &s.disturbance.seed},
+          {"disturbance.push_count", &s.disturbance.push_count}};
 }
+
+std::map<std::string, bool*> boolean_fields(EpisodeSettings& s) { return {{"sls.enabled", &s.sls.enabled}}; }
 
 }  // namespace
 
@@ -72,6 +97,7 @@ nlohmann::json to_json(const EpisodeSettings& settings) {
   };
   for (const auto& [path, field] : numeric_fields(copy)) put(path, *field);
   for (const auto& [path, field] : integer_fields(copy)) put(path, *field);
+  for (const auto& [path, field] : boolean_fields(copy)) put(path, *field);
   put("servos.mode", robot_model::to_string(settings.servos.mode));
   return out;
 }
@@ -80,6 +106,7 @@ void apply_overrides(EpisodeSettings& settings, const nlohmann::json& overrides)
   if (!overrides.is_object()) throw std::invalid_argument("settings must be a JSON object");
   const auto numbers = numeric_fields(settings);
   const auto integers = integer_fields(settings);
+  const auto booleans = boolean_fields(settings);
   std::function<void(const nlohmann::json&, const std::string&)> visit = [&](const nlohmann::json& node,
                                                                              const std::string& prefix) {
     for (const auto& [key, value] : node.items()) {
@@ -98,7 +125,12 @@ void apply_overrides(EpisodeSettings& settings, const nlohmann::json& overrides)
         *n->second = value.get<double>();
       } else if (const auto i = integers.find(path); i != integers.end()) {
         if (!value.is_number_integer()) throw std::invalid_argument("settings field '" + path + "' must be an integer");
+        if (value.get<long long>() < -1000000000LL || value.get<long long>() > 1000000000LL)
+          throw std::invalid_argument("settings field '" + path + "' is out of range");
         *i->second = value.get<int>();
+      } else if (const auto b = booleans.find(path); b != booleans.end()) {
+        if (!value.is_boolean()) throw std::invalid_argument("settings field '" + path + "' must be true or false");
+        *b->second = value.get<bool>();
       } else {
         throw std::invalid_argument("unknown settings field '" + path + "'");
       }

@@ -205,6 +205,8 @@ void Robot::apply_servos() {
 void Robot::step(int physics_steps) {
   for (int i = 0; i < physics_steps; ++i) {
     apply_servos();
+    if (!external_force_n_.isZero())
+      body_->addBaseForce(bt(external_force_n_));
     world_.step();
     after_step();
   }

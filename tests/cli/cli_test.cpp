@@ -101,6 +101,31 @@ TEST_CASE("eros eval prints one walk with every field") {
   CHECK(last["angle_rad"].size() == 18);
 }
 
+TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick") {
+  char trace_path[] = "/tmp/eros_trace_XXXXXX";
+  close(mkstemp(trace_path));
+  const Run r = run(std::string("eval --seconds 1 --sls on --trace ") + trace_path);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["sls"].is_object());
+  CHECK(j["sls"]["final_q"].size() == 12);
+  CHECK(j["sls"]["learning_steps"] == 49);
+  std::ifstream trace(trace_path);
+  std::string line;
+  std::getline(trace, line);  // header
+  int lines = 0;
+  while (std::getline(trace, line)) {
+    const auto tick = nlohmann::json::parse(line);
+    REQUIRE(tick["sls"].is_object());
+    CHECK(tick["sls"]["q"].size() == 12);
+    CHECK(tick["sls"]["error"].get<double>() >= 0);
+    ++lines;
+  }
+  std::remove(trace_path);
+  CHECK(lines == 500);
+  CHECK(nlohmann::json::parse(run("eval --seconds 0.2").out)["sls"].is_null());
+}
+
 TEST_CASE("eros eval rejects a bad genome, naming the gene") {
   const std::pair<const char*, const char*> cases[] = {
       {"eval --genome 1,2,3", "7 genes"},
@@ -109,6 +134,10 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene") {
       {"eval --genome 1.5,x,1.5,1.5,1.5,1.5,1.5", "S2"},
       {R"(eval --settings '{"walking":{"nope":1}}')", "walking.nope"},
       {"eval --settings not-json", "not valid JSON"},
+      {"eval --sls yes", "--sls: expected 'on' or 'off', got 'yes'"},
+      {R"(eval --settings '{"sls":{"enabled":1}}')", "'sls.enabled' must be true or false"},
+      {R"(eval --settings '{"sls":{"learning_period_s":-1}}')", "sls.learning_period_s"},
+      {R"(eval --settings '{"disturbance":{"push_count":-2}}')", "disturbance.push_count"},
   };
   for (const auto& [arguments, expected] : cases) {
     INFO(arguments);
@@ -194,7 +223,8 @@ TEST_CASE("eros evolve rejects bad arguments") {
       {"evolve --population 1", "population"},
       {"evolve --offspring 0", "offspring"},
       {"evolve --seed -1", "--seed"},
-      {"evolve --sls on", "--sls"},
+      {"evolve --sls maybe", "--sls: expected 'on' or 'off'"},
+      {"evolve --resume x.jsonl --sls on", "drop --sls"},
       {"evolve --config /nonexistent.json", "/nonexistent.json"},
       {"evolve --resume /nonexistent/run.jsonl", "no checkpoint"},
       {"evolve --resume x.jsonl --seed 3", "drop --seed"},
