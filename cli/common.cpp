@@ -4,7 +4,11 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
+#include <iterator>
+
+#include "evaluator/settings_json.hpp"
 
 namespace eros::cli {
 
@@ -99,6 +103,23 @@ bool on_off_option(const cxxopts::ParseResult& args, const std::string& name) {
   if (value == "on") return true;
   if (value == "off") return false;
   throw UsageError("--" + name + ": expected 'on' or 'off', got '" + value + "'");
+}
+
+void apply_settings_option(const cxxopts::ParseResult& args, evaluator::EpisodeSettings& settings) {
+  if (!args.count("settings")) return;
+  std::string text = string_option(args, "settings");
+  if (!text.empty() && text[0] == '@') {
+    std::ifstream file(text.substr(1));
+    if (!file) throw UsageError("--settings: cannot read '" + text.substr(1) + "'");
+    text.assign(std::istreambuf_iterator<char>(file), {});
+  }
+  try {
+    evaluator::apply_overrides(settings, nlohmann::json::parse(text));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(std::string("--settings: not valid JSON: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--settings: ") + e.what());
+  }
 }
 
 }  // namespace eros::cli

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/world.hpp"
+#include "evaluator/episode.hpp"
 #include "robot_model/robot.hpp"
 #include "robot_model/robot_model.hpp"
 
@@ -35,6 +36,8 @@ robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);
 double number_option(const cxxopts::ParseResult& args, const std::string& name);
 int integer_option(const cxxopts::ParseResult& args, const std::string& name);
 std::string string_option(const cxxopts::ParseResult& args, const std::string& name);
+/// Applies --settings (a JSON object, inline or @FILE) to `settings`, if given.
+void apply_settings_option(const cxxopts::ParseResult& args, evaluator::EpisodeSettings& settings);
 /// "on" → true, "off" → false, anything else a UsageError naming the option.
 bool on_off_option(const cxxopts::ParseResult& args, const std::string& name);
 
@@ -46,5 +49,6 @@ int stand_command(int argc, char** argv);
 int bench_command(int argc, char** argv);
 int eval_command(int argc, char** argv);
 int evolve_command(int argc, char** argv);
+int serve_command(int argc, char** argv);
 
 }  // namespace eros::cli

@@ -76,21 +76,7 @@ int eval_command(int argc, char** argv) {
   settings.seconds = number_option(args, "seconds");
   settings.world = world_settings(args);
   settings.servos = servo_settings(args);
-  if (args.count("settings")) {
-    std::string text = string_option(args, "settings");
-    if (!text.empty() && text[0] == '@') {
-      std::ifstream file(text.substr(1));
-      if (!file) throw UsageError("--settings: cannot read '" + text.substr(1) + "'");
-      text.assign(std::istreambuf_iterator<char>(file), {});
-    }
-    try {
-      evaluator::apply_overrides(settings, nlohmann::json::parse(text));
-    } catch (const nlohmann::json::exception& e) {
-      throw UsageError(std::string("--settings: not valid JSON: ") + e.what());
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--settings: ") + e.what());
-    }
-  }
+  apply_settings_option(args, settings);
   // --sls is applied after --settings: the flag says what runs.
   if (args.count("sls")) settings.sls.enabled = on_off_option(args, "sls");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);

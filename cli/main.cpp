@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "\n"
     "verbs:\n"
     "  evolve   evolve S1..S7 with the steady-state GA (JSON-lines events, checkpoints, resume)\n"
+    "  serve    evaluate genomes sent as JSON-lines requests (stdin/stdout or --listen PORT)\n"
     "  eval     run one walking episode of a genome (S1..S7) and print its fitness and walk\n"
     "  model    print the robot model (mass, height, joints, sole sensors) as JSON\n"
     "  stand    hold the standing posture for a while and report balance and sole forces\n"
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (verb == "stand") return eros::cli::stand_command(argc - 1, argv + 1);
     if (verb == "evolve") return eros::cli::evolve_command(argc - 1, argv + 1);
     if (verb == "eval") return eros::cli::eval_command(argc - 1, argv + 1);
+    if (verb == "serve") return eros::cli::serve_command(argc - 1, argv + 1);
     if (verb == "bench") return eros::cli::bench_command(argc - 1, argv + 1);
     std::cerr << "eros: unknown verb '" << verb << "'\n\n" << kUsage;
     return 2;

@@ -65,25 +65,34 @@ void EvaluationPool::work() {
       task = queue_.front();
       queue_.pop_front();
     }
-    EvaluationOutcome outcome = evaluate_one(model_, *task.job);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      task.batch->outcomes[task.index] = std::move(outcome);
-      task.batch->finished.push_back(task.index);
-      --task.batch->remaining;
+    EvaluationOutcome outcome;
+    if (task.cancel && task.cancel->load()) {
+      outcome.cancelled = true;
+      outcome.seed = task.job->seed;
+      outcome.result.valid = false;
+      outcome.result.reason = "cancelled";
+    } else {
+      outcome = evaluate_one(model_, *task.job);
+      ++evaluations_done_;
     }
+    // Notify under the lock: once remaining reaches 0 the caller may return and destroy the batch.
+    std::lock_guard<std::mutex> lock(mutex_);
+    task.batch->outcomes[task.index] = std::move(outcome);
+    task.batch->finished.push_back(task.index);
+    --task.batch->remaining;
     task.batch->done.notify_all();
   }
 }
 
 std::vector<EvaluationOutcome> EvaluationPool::evaluate(
-    const std::vector<EvaluationJob>& jobs, const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done) {
+    const std::vector<EvaluationJob>& jobs, const std::function<void(std::size_t, const EvaluationOutcome&)>& on_done,
+    const std::atomic<bool>* cancel) {
   Batch batch;
   batch.outcomes.resize(jobs.size());
   batch.remaining = jobs.size();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (std::size_t i = 0; i < jobs.size(); ++i) queue_.push_back({&jobs[i], i, &batch});
+    for (std::size_t i = 0; i < jobs.size(); ++i) queue_.push_back({&jobs[i], i, &batch, cancel});
   }
   wake_.notify_all();
   std::unique_lock<std::mutex> lock(mutex_);
@@ -99,6 +108,11 @@ std::vector<EvaluationOutcome> EvaluationPool::evaluate(
     if (all_done && batch.finished.empty()) break;
   }
   return std::move(batch.outcomes);
+}
+
+std::size_t EvaluationPool::queue_depth() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return queue_.size();
 }
 
 }  // namespace eros::evaluator

@@ -1,0 +1,79 @@
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "cli/common.hpp"
+#include "server/transport.hpp"
+
+namespace eros::cli {
+namespace {
+std::atomic<bool> terminate_requested{false};
+extern "C" void request_terminate(int) { terminate_requested.store(true); }
+}  // namespace
+
+int serve_command(int argc, char** argv) {
+  cxxopts::Options options("eros serve",
+                           "Evaluate genomes sent as JSON-lines requests on stdin (or TCP with --listen); one JSON "
+                           "response per line (docs/server.md)");
+  options.add_options()
+      ("listen", "Listen on 127.0.0.1:PORT instead of stdin/stdout (0: any free port; the first stdout line names it)",
+       cxxopts::value<std::string>())
+      ("threads", "Worker threads (default: all hardware threads)", cxxopts::value<std::string>()->default_value("0"))
+      ("max-batch", "Most genomes in one evaluate request", cxxopts::value<std::string>()->default_value("1024"))
+      ("max-line-bytes", "Longest request line", cxxopts::value<std::string>()->default_value("1048576"))
+      ("max-clients", "Most TCP clients at once", cxxopts::value<std::string>()->default_value("16"))
+      ("on-term", "On SIGTERM/SIGINT: finish or cancel the in-flight batches",
+       cxxopts::value<std::string>()->default_value("finish"))
+      ("sls", "Default of the stability learning system for requests: on or off (default off)",
+       cxxopts::value<std::string>())
+      ("settings", "Episode settings for every request (JSON object, inline or @FILE; see docs/controller.md)",
+       cxxopts::value<std::string>());
+  add_model_options(options);
+  cxxopts::ParseResult args;
+  if (!parse_or_help(options, argc, argv, args)) return 0;
+
+  server::ServerSettings settings;
+  settings.threads = integer_option(args, "threads");
+  const int max_batch = integer_option(args, "max-batch");
+  const int max_line = integer_option(args, "max-line-bytes");
+  const int max_clients = integer_option(args, "max-clients");
+  if (max_batch < 1) throw UsageError("--max-batch must be at least 1");
+  if (max_line < 64) throw UsageError("--max-line-bytes must be at least 64");
+  if (max_clients < 1 || max_clients > 1024) throw UsageError("--max-clients must be in [1, 1024]");
+  settings.limits.max_batch = static_cast<std::size_t>(max_batch);
+  settings.max_line_bytes = static_cast<std::size_t>(max_line);
+  const std::string on_term = string_option(args, "on-term");
+  if (on_term != "finish" && on_term != "cancel") throw UsageError("--on-term: expected 'finish' or 'cancel', got '" + on_term + "'");
+  settings.cancel_on_terminate = on_term == "cancel";
+  apply_settings_option(args, settings.episode);
+  if (args.count("sls")) settings.episode.sls.enabled = on_off_option(args, "sls");
+  if (const std::string why = server::validate(settings); !why.empty()) throw UsageError(why);
+  int port = -1;
+  if (args.count("listen")) {
+    port = integer_option(args, "listen");
+    if (port < 0 || port > 65535) throw UsageError("--listen: the port must be in [0, 65535]");
+  }
+  const robot_model::RobotModel model = load_model(args);
+
+  settings.terminate = &terminate_requested;
+  std::signal(SIGTERM, request_terminate);
+  std::signal(SIGINT, request_terminate);
+  std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
+  server::Server server(model, settings);
+  if (port < 0) {
+    server::serve_stdio(server);
+  } else {
+    server::serve_tcp(server, port, max_clients, [](int bound) {
+      nlohmann::json line = server::response("listening", nullptr);
+      line["host"] = "127.0.0.1";
+      line["port"] = bound;
+      std::cout << line.dump() << std::endl;
+      std::cerr << "eros serve: listening on 127.0.0.1:" << bound << '\n';
+    });
+  }
+  return 0;
+}
+
+}  // namespace eros::cli

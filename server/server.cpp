@@ -1,0 +1,231 @@
+#include "server/server.hpp"
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <deque>
+#include <thread>
+
+#include "evaluator/events.hpp"
+#include "server/line_reader.hpp"
+
+namespace eros::server {
+
+// One client: its output stream and its queue of accepted batches, run in order.
+struct Server::Session {
+  explicit Session(int fd) : out_fd(fd) {}
+  int out_fd;
+  std::mutex write_mutex;
+  bool broken = false;               ///< a write failed: the client is gone
+  std::atomic<bool> cancel{false};   ///< skip the jobs not yet started
+  std::mutex queue_mutex;
+  std::condition_variable queue_changed;
+  std::deque<std::pair<nlohmann::json, EvaluateRequest>> queue;
+  bool closing = false;              ///< no more requests will come
+  bool busy = false;                 ///< a batch is running
+
+  /// Writes one whole line or nothing more: a failed write marks the client gone.
+  bool write(const nlohmann::json& message) {
+    const std::string line = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+    std::lock_guard<std::mutex> lock(write_mutex);
+    if (broken) return false;
+    std::size_t sent = 0;
+    while (sent < line.size()) {
+      ssize_t n = ::send(out_fd, line.data() + sent, line.size() - sent, MSG_NOSIGNAL);
+      if (n < 0 && errno == ENOTSOCK) n = ::write(out_fd, line.data() + sent, line.size() - sent);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        broken = true;
+        cancel = true;
+        return false;
+      }
+      sent += static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+  bool idle() {
+    std::lock_guard<std::mutex> lock(queue_mutex);
+    return queue.empty() && !busy;
+  }
+};
+
+std::string validate(const ServerSettings& s) {
+  if (s.threads < 0 || s.threads > 1024) return "threads must be in [0, 1024]";
+  if (s.limits.max_batch < 1 || s.limits.max_batch > 1000000) return "max_batch must be in [1, 1000000]";
+  if (s.max_line_bytes < 64 || s.max_line_bytes > (std::size_t{1} << 30)) return "max_line_bytes must be in [64, 2^30]";
+  return evaluator::validate(s.episode);
+}
+
+namespace {
+ServerSettings checked(ServerSettings s) {
+  if (const std::string why = validate(s); !why.empty()) throw std::invalid_argument("server settings: " + why);
+  s.limits.gene_min = s.episode.genes.min;
+  s.limits.gene_max = s.episode.genes.max;
+  return s;
+}
+}  // namespace
+
+Server::Server(const robot_model::RobotModel& model, const ServerSettings& settings)
+    : model_(model), settings_(checked(settings)), pool_(model, settings_.threads) {}
+
+bool Server::check_terminate() {
+  if (settings_.terminate && settings_.terminate->load() && !shutting_down()) shut_down(settings_.cancel_on_terminate);
+  return shutting_down();
+}
+
+void Server::shut_down(bool cancel) {
+  shutting_down_ = true;
+  if (!cancel) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (Session* s : sessions_) s->cancel = true;
+}
+
+void Server::wait_idle() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  idle_.wait(lock, [this] { return batches_in_flight_ == 0; });
+}
+
+nlohmann::json Server::status(const nlohmann::json& id) const {
+  nlohmann::json out = response("status", id);
+  std::lock_guard<std::mutex> lock(mutex_);
+  out["threads"] = pool_.threads();
+  out["queue_depth"] = pool_.queue_depth();
+  out["batches_in_flight"] = batches_in_flight_;
+  out["evaluations_done"] = pool_.evaluations_done();
+  out["clients"] = sessions_.size();
+  out["uptime_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  out["max_batch"] = settings_.limits.max_batch;
+  out["max_line_bytes"] = settings_.max_line_bytes;
+  out["shutting_down"] = shutting_down();
+  return out;
+}
+
+evaluator::EpisodeSettings Server::episode_for(const EvaluateOverrides& o) const {
+  evaluator::EpisodeSettings s = settings_.episode;
+  if (o.seconds) s.seconds = *o.seconds;
+  if (o.sls) s.sls.enabled = *o.sls;
+  if (o.seed) s.sls.seed = s.disturbance.seed = static_cast<int>(*o.seed);
+  if (o.v_target) s.fitness.target_velocity_mps = *o.v_target;
+  if (o.epsilon) {
+    s.fitness.weights.tilt_pitch = (*o.epsilon)[0];
+    s.fitness.weights.tilt_roll = (*o.epsilon)[1];
+    s.fitness.weights.velocity = (*o.epsilon)[2];
+  }
+  return s;
+}
+
+void Server::run_batch(Session& session, const nlohmann::json& id, const EvaluateRequest& request) {
+  const auto start = std::chrono::steady_clock::now();
+  const evaluator::EpisodeSettings episode = episode_for(request.overrides);
+  std::vector<evaluator::EvaluationJob> jobs;
+  for (const auto& genome : request.genomes)
+    jobs.push_back({{genome.begin(), genome.end()}, &episode, static_cast<std::uint64_t>(request.overrides.seed.value_or(0))});
+  std::size_t completed = 0, cancelled = 0;
+  pool_.evaluate(
+      jobs,
+      [&](std::size_t index, const evaluator::EvaluationOutcome& outcome) {
+        if (outcome.cancelled) {
+          ++cancelled;
+          return;
+        }
+        ++completed;
+        nlohmann::json line = response("result", id);
+        line["index"] = index;
+        line.update(evaluator::result_fields(outcome.result));
+        line["wall_ms"] = outcome.wall_ms;
+        session.write(line);
+      },
+      &session.cancel);
+  nlohmann::json done = response("batch_done", id);
+  done["count"] = jobs.size();
+  done["completed"] = completed;
+  done["cancelled"] = cancelled;
+  done["wall_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  session.write(done);
+}
+
+void Server::run_batches(Session& session) {
+  for (;;) {
+    std::pair<nlohmann::json, EvaluateRequest> next;
+    {
+      std::unique_lock<std::mutex> lock(session.queue_mutex);
+      session.queue_changed.wait(lock, [&] { return !session.queue.empty() || session.closing; });
+      if (session.queue.empty()) return;
+      next = std::move(session.queue.front());
+      session.queue.pop_front();
+      session.busy = true;
+    }
+    run_batch(session, next.first, next.second);
+    {
+      std::lock_guard<std::mutex> lock(session.queue_mutex);
+      session.busy = false;
+    }
+    std::lock_guard<std::mutex> lock(mutex_);
+    --batches_in_flight_;
+    idle_.notify_all();
+  }
+}
+
+void Server::serve(int in_fd, int out_fd) {
+  Session session(out_fd);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sessions_.insert(&session);
+  }
+  std::thread executor([&] { run_batches(session); });
+  LineReader reader(in_fd, settings_.max_line_bytes);
+  std::optional<nlohmann::json> shutdown_id;
+  std::string line;
+  for (;;) {
+    if (session.broken || (check_terminate() && session.idle())) break;
+    const LineReader::Status got = reader.next(line, 100);
+    if (got == LineReader::Status::timeout) continue;
+    if (got == LineReader::Status::eof || got == LineReader::Status::error) break;
+    if (got == LineReader::Status::too_long) {
+      session.write(error_response({nullptr, "line_too_long",
+                                    "a request line is longer than " + std::to_string(settings_.max_line_bytes) +
+                                        " bytes; it was skipped"}));
+      continue;
+    }
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines are no requests
+    auto parsed = parse_request(line, settings_.limits);
+    if (auto* error = std::get_if<ProtocolError>(&parsed)) {
+      session.write(error_response(*error));
+      continue;
+    }
+    Request& request = std::get<Request>(parsed);
+    if (std::holds_alternative<StatusRequest>(request.body)) {
+      session.write(status(request.id));
+    } else if (const auto* shutdown = std::get_if<ShutdownRequest>(&request.body)) {
+      shut_down(shutdown->cancel_in_flight);
+      shutdown_id = request.id;
+    } else if (shutting_down()) {
+      session.write(error_response({request.id, "shutting_down", "the server is shutting down and takes no new batches"}));
+    } else {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        ++batches_in_flight_;
+      }
+      std::lock_guard<std::mutex> lock(session.queue_mutex);
+      session.queue.emplace_back(request.id, std::move(std::get<EvaluateRequest>(request.body)));
+      session.queue_changed.notify_all();
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(session.queue_mutex);
+    session.closing = true;
+    session.queue_changed.notify_all();
+  }
+  executor.join();
+  if (shutdown_id) {
+    wait_idle();  // every client's in-flight batches answered (or cancelled)
+    nlohmann::json done = response("shutdown", *shutdown_id);
+    done["evaluations_done"] = pool_.evaluations_done();
+    session.write(done);
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  sessions_.erase(&session);
+}
+
+}  // namespace eros::server

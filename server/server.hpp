@@ -1,0 +1,71 @@
+#pragma once
+// The batch evaluation server (docs/server.md): clients send genomes as JSON-lines
+// requests, the shared evaluation pool runs them, each client gets its own ordered stream
+// of responses. Transport-free: serve() talks to a pair of file descriptors (a pipe, a
+// socket); transport.hpp opens them.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluator/episode.hpp"
+#include "evaluator/pool.hpp"
+#include "server/protocol.hpp"
+
+namespace eros::server {
+
+struct ServerSettings {
+  int threads = 0;                          ///< pool workers; 0: every hardware thread
+  Limits limits;                            ///< batch size, gene range, episode length
+  std::size_t max_line_bytes = 1 << 20;     ///< a longer request line is refused
+  evaluator::EpisodeSettings episode;       ///< what a request does not override
+  bool cancel_on_terminate = false;         ///< SIGTERM cancels in-flight batches (else finishes them)
+  const std::atomic<bool>* terminate = nullptr;  ///< set asynchronously (a signal): shut down
+};
+
+std::string validate(const ServerSettings& settings);
+
+class Server {
+ public:
+  /// Throws std::invalid_argument on bad settings.
+  Server(const robot_model::RobotModel& model, const ServerSettings& settings);
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Serves one client until it ends its input (its accepted batches are still answered),
+  /// it disconnects (its batches are cancelled), or the server shuts down. Thread-safe:
+  /// one call per client, all sharing the pool.
+  void serve(int in_fd, int out_fd);
+
+  /// Stops taking requests; `cancel` skips the jobs of in-flight batches not yet started.
+  void shut_down(bool cancel);
+  bool shutting_down() const { return shutting_down_.load(); }
+  /// Polls the terminate flag of the settings; true once the server is shutting down.
+  bool check_terminate();
+  /// Blocks until no batch is queued or running anywhere.
+  void wait_idle();
+  nlohmann::json status(const nlohmann::json& id) const;
+  const ServerSettings& settings() const { return settings_; }
+
+ private:
+  struct Session;
+  void run_batches(Session& session);
+  void run_batch(Session& session, const nlohmann::json& id, const EvaluateRequest& request);
+  evaluator::EpisodeSettings episode_for(const EvaluateOverrides& overrides) const;
+
+  const robot_model::RobotModel& model_;
+  ServerSettings settings_;
+  evaluator::EvaluationPool pool_;
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::atomic<bool> shutting_down_{false};
+  mutable std::mutex mutex_;
+  std::condition_variable idle_;
+  std::set<Session*> sessions_;
+  long long batches_in_flight_ = 0;  ///< accepted and not yet answered, all sessions
+};
+
+}  // namespace eros::server
