@@ -5,10 +5,12 @@ EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-dev nlohmann-json3-dev
                catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib)
 
-# Installs the Debian packages that are missing (apt-get; sudo when not root).
+# Installs the Debian packages that are missing (apt-get; sudo when not root): the
+# arguments, or EROS_PACKAGES without any.
 eros_install_packages() {
-  local missing=()
-  for p in "${EROS_PACKAGES[@]}"; do
+  local wanted=("$@") missing=()
+  [ ${#wanted[@]} -gt 0 ] || wanted=("${EROS_PACKAGES[@]}")
+  for p in "${wanted[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0

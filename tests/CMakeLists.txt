@@ -26,3 +26,18 @@ target_compile_definitions(eros_tests PRIVATE
 add_dependencies(eros_tests eros)
 include(Catch)
 catch_discover_tests(eros_tests)
+
+# End to end through the scripts users run (Debian's Python, which has matplotlib).
+find_program(EROS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(EROS_PYTHON)
+  foreach(transport pipe tcp)
+    add_test(NAME random_search_client_${transport}
+             COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/examples/random_search_client.py
+                     --eros $<TARGET_FILE:eros> --transport ${transport} --iterations 2 --batch 3 --seconds 1 --threads 2)
+    set_tests_properties(random_search_client_${transport} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "\"transport\": \"${transport}\".*\"evaluations\": 6, \"server_exit\": 0")
+  endforeach()
+  add_test(NAME sweep_small
+           COMMAND ${CMAKE_COMMAND} -E env ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/sweep_check.py
+                   $<TARGET_FILE:eros> ${PROJECT_SOURCE_DIR}/scripts/examples/sweep_small.json)
+endif()

@@ -251,7 +251,7 @@ TEST_CASE("eros bench prints medians and ranges") {
 }
 
 TEST_CASE("every verb has --help") {
-  for (const char* verb : {"model", "stand", "eval", "evolve", "bench"}) {
+  for (const char* verb : {"model", "stand", "eval", "evolve", "serve", "bench"}) {
     INFO(verb);
     const Run r = run(std::string(verb) + " --help");
     CHECK(r.exit_code == 0);
@@ -259,7 +259,7 @@ TEST_CASE("every verb has --help") {
   }
   const Run top = run("--help");
   CHECK(top.exit_code == 0);
-  CHECK_THAT(top.out, Catch::Contains("stand") && Catch::Contains("bench"));
+  CHECK_THAT(top.out, Catch::Contains("stand") && Catch::Contains("bench") && Catch::Contains("serve"));
 }
 
 TEST_CASE("bad arguments get a message and exit code 2") {
@@ -281,6 +281,79 @@ TEST_CASE("bad arguments get a message and exit code 2") {
     const Run r = run(arguments);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
+    CHECK_THAT(r.err, Catch::Contains(expected));
+  }
+}
+
+TEST_CASE("eros serve answers JSON lines on stdin/stdout and exits 0 at the end of its input") {
+  const std::string requests = make_temp_dir() + "/requests.jsonl";
+  std::ofstream(requests)
+      << R"({"type":"evaluate","id":"x","genomes":[[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.546,1.23,1.901,1.676,2.158,1.39,1.12]],"settings":{"seconds":0.5}})"
+      << '\n'
+      << R"({"type":"evaluate","id":"y","genomes":[[1.5,1.5,1.5,1.5,1.5,1.5]]})" << '\n'
+      << R"({"type":"status","id":"s"})" << '\n';
+  const Run r = run("serve --threads 2 < " + requests);
+  REQUIRE(r.exit_code == 0);
+  std::stringstream lines(r.out);
+  std::string line;
+  int results = 0, errors = 0, done = 0, statuses = 0;
+  while (std::getline(lines, line)) {
+    const auto j = nlohmann::json::parse(line);
+    if (j["type"] == "result") {
+      ++results;
+      CHECK(j["id"] == "x");
+      CHECK(j["sim_seconds"].get<double>() == Approx(0.5));
+    } else if (j["type"] == "error") {
+      ++errors;
+      CHECK(j["id"] == "y");
+      CHECK_THAT(j["message"].get<std::string>(), Catch::Contains("6 genes"));
+    } else if (j["type"] == "batch_done") {
+      ++done;
+    } else if (j["type"] == "status") {
+      ++statuses;
+    }
+  }
+  CHECK(results == 2);
+  CHECK(errors == 1);
+  CHECK(done == 1);
+  CHECK(statuses == 1);
+}
+
+TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in-flight work and exits 0") {
+  const std::string dir = make_temp_dir();
+  std::string genomes;
+  for (int i = 0; i < 10; ++i) genomes += std::string(i ? "," : "") + "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";
+  const std::string request = R"({"type":"evaluate","id":1,"genomes":[)" + genomes + R"(],"settings":{"seconds":2}})";
+  for (const std::string mode : {"finish", "cancel"}) {
+    INFO(mode);
+    const std::string out = dir + "/" + mode + ".jsonl";
+    const int status = std::system(("((echo '" + request + "'; sleep 5) | " + EROS_BINARY +
+                                    " serve --threads 2 --on-term " + mode + " > " + out + " 2>/dev/null & pid=$!; " +
+                                    wait_for_lines(out, 1) + "; kill -TERM $pid; wait $pid; exit $?)")
+                                       .c_str());
+    CHECK(WEXITSTATUS(status) == 0);
+    std::ifstream in(out);
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    const auto done = nlohmann::json::parse(last);
+    REQUIRE(done["type"] == "batch_done");
+    if (mode == "finish") {
+      CHECK(done["completed"] == 10);
+    } else {
+      CHECK(done["cancelled"].get<int>() > 0);
+      CHECK(done["completed"].get<int>() + done["cancelled"].get<int>() == 10);
+    }
+  }
+}
+
+TEST_CASE("eros serve rejects bad options") {
+  for (const auto& [arguments, expected] : {std::pair{"serve --listen 70000", "port"},
+                                            std::pair{"serve --on-term later", "--on-term"},
+                                            std::pair{"serve --max-batch 0", "--max-batch"},
+                                            std::pair{"serve --sls maybe", "--sls"}}) {
+    INFO(arguments);
+    const Run r = run(arguments);
+    CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains(expected));
   }
 }

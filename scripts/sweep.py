@@ -1,0 +1,241 @@
+#!/usr/bin/python3
+"""Parameter sweeps through `eros evolve`: a grid (or a list) of settings, one evolution
+per point, the cores used without oversubscribing them, resumable.
+
+    /usr/bin/python3 scripts/sweep.py SPEC.json --out DIR [--eros build/eros] [--jobs N]
+
+SPEC.json (see scripts/examples/sweep_small.json):
+    {"base": {...an `eros evolve --config` object: seed, runs, ga {...}, episode {...}},
+     "grid": {"ga.population": [8, 16], "episode.fitness.epsilon_velocity": [0.7, 1.0], "seed": [1, 2]},
+     "points": [{"ga.offspring": 2}, ...],        # instead of, or as well as, "grid"
+     "threads_per_point": 1}
+Keys are dotted paths into the config ("seed", "runs", "ga.<field>", "episode.<section>.<field>",
+the names of docs/evolution.md and docs/controller.md). The grid is the product of its lists.
+
+DIR gets points/NNN.config.json and points/NNN.jsonl (the events, docs/events.md) per point,
+summary.csv, summary.json and summary.png (best fitness per point, and the fitness curves).
+Run it again after a kill: finished points are skipped, unfinished ones resumed from their
+checkpoints. A DIR that holds a different sweep is refused.
+"""
+import argparse
+import csv
+import copy
+import itertools
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def fail(message):
+    sys.exit(f"sweep: {message}")
+
+
+def set_path(config, path, value):
+    parts = path.split(".")
+    if parts[0] not in ("seed", "runs", "ga", "episode"):
+        fail(f"unknown parameter '{path}': it must start with seed, runs, ga. or episode.")
+    if parts[0] in ("seed", "runs") and len(parts) != 1:
+        fail(f"'{path}': seed and runs have no fields")
+    if parts[0] in ("ga", "episode") and len(parts) < 2:
+        fail(f"'{path}': name a field, e.g. ga.population")
+    node = config
+    for part in parts[:-1]:
+        node = node.setdefault(part, {})
+        if not isinstance(node, dict):
+            fail(f"'{path}' crosses a value that is not an object")
+    node[parts[-1]] = value
+
+
+def points_of(spec):
+    points = []
+    grid = spec.get("grid", {})
+    if not isinstance(grid, dict) or any(not isinstance(v, list) or not v for v in grid.values()):
+        fail("'grid' must map each parameter to a non-empty list of values")
+    if grid:
+        keys = sorted(grid)
+        points += [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
+    listed = spec.get("points", [])
+    if not isinstance(listed, list) or any(not isinstance(p, dict) for p in listed):
+        fail("'points' must be a list of objects")
+    points += listed
+    if not points:
+        fail("the spec has neither 'grid' nor 'points'")
+    return points
+
+
+def load_spec(path):
+    try:
+        with open(path) as f:
+            spec = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        fail(f"cannot read the spec '{path}': {e}")
+    if not isinstance(spec, dict):
+        fail("the spec must be a JSON object")
+    unknown = set(spec) - {"base", "grid", "points", "threads_per_point"}
+    if unknown:
+        fail(f"unknown spec field(s): {', '.join(sorted(unknown))}")
+    threads = spec.get("threads_per_point", 1)
+    if not isinstance(threads, int) or threads < 1:
+        fail("'threads_per_point' must be a positive integer")
+    return spec
+
+
+def read_events(path):
+    events = []
+    if not os.path.exists(path):
+        return events
+    with open(path) as f:
+        for line in f:
+            try:
+                events.append(json.loads(line))
+            except json.JSONDecodeError:
+                break  # a line cut by a kill: the checkpoint knows where to resume
+    return events
+
+
+def finished(events, runs):
+    return sum(1 for e in events if e.get("event") == "done" and e.get("status") == "finished") == runs
+
+
+def run_point(eros, events_path, config_path, runs, threads):
+    events = read_events(events_path)
+    if finished(events, runs):
+        return "skipped"
+    checkpoint = events_path + ".checkpoint.json"
+    if os.path.exists(checkpoint):
+        command = [eros, "evolve", "--resume", events_path, "--threads", str(threads)]
+    else:
+        command = [eros, "evolve", "--config", config_path, "--out", events_path, "--overwrite", "--threads",
+                   str(threads)]
+    done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        return f"failed ({done.returncode}): {done.stderr.strip()}"
+    return "resumed" if "--resume" in command else "ran"
+
+
+def summarise(index, params, events):
+    dones = [e for e in events if e.get("event") == "done"]
+    best = min(dones, key=lambda e: e["best_fitness"]["total"]) if dones else None
+    generations = [e for e in events if e.get("event") == "generation"]
+    final = {}
+    for g in generations:
+        final[g["run_id"]] = g
+    best_generation = min(final.values(), key=lambda g: g["best_fitness"]["total"]) if final else None
+    return {"point": f"{index:03d}", "params": params, "runs": len(dones),
+            "best_fitness": best["best_fitness"]["total"] if best else None,
+            "best_genome": best["best_genome"] if best else None,
+            "best_distance_m": best_generation["best_distance_m"] if best_generation else None,
+            "best_fell": best_generation["best_fell"] if best_generation else None,
+            "generations": best["generations"] if best else None,
+            "evaluations": sum(e["evaluations"] for e in dones)}
+
+
+def label(params):
+    return ", ".join(f"{k.split('.')[-1]}={v}" for k, v in params.items()) or "base"
+
+
+def plot(rows, curves, path):
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13, max(3.5, 0.35 * len(rows) + 1.5)))
+    names = [f"{r['point']}: {label(r['params'])}" for r in rows]
+    values = [r["best_fitness"] if r["best_fitness"] is not None else float("nan") for r in rows]
+    left.barh(range(len(rows)), values, color="tab:blue")
+    left.set_yticks(range(len(rows)))
+    left.set_yticklabels(names, fontsize=8)
+    left.invert_yaxis()
+    left.set_xlabel("best fitness (lower is better)")
+    finite = [v for v in values if v == v]
+    if finite:
+        span = max(finite) - min(finite)
+        left.set_xlim(min(finite) - 0.1 * span - 1e-4, max(finite) + 0.1 * span + 1e-4)
+    left.grid(axis="x", alpha=0.3)
+    for name, (gens, best) in zip(names, curves):
+        right.plot(gens, best, lw=1, label=name)
+    right.set_xlabel("generation")
+    right.set_ylabel("best fitness (run 0)")
+    right.grid(alpha=0.3)
+    right.legend(fontsize=7)
+    fig.suptitle("sweep: best fitness per point")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    here = os.path.dirname(os.path.abspath(__file__))
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("spec")
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--eros", default=os.path.join(here, "..", "build", "eros"))
+    parser.add_argument("--jobs", type=int, default=0, help="evolutions at once (default: cores / threads_per_point)")
+    args = parser.parse_args()
+    if not os.access(args.eros, os.X_OK):
+        fail(f"{args.eros}: no eros binary (build it first: cmake --build build)")
+    spec = load_spec(args.spec)
+    threads = spec.get("threads_per_point", 1)
+    jobs = args.jobs or max(1, (os.cpu_count() or 1) // threads)
+    points_dir = os.path.join(args.out, "points")
+    os.makedirs(points_dir, exist_ok=True)
+
+    tasks = []
+    for index, params in enumerate(points_of(spec)):
+        config = copy.deepcopy(spec.get("base", {}))
+        for path, value in params.items():
+            set_path(config, path, value)
+        config_path = os.path.join(points_dir, f"{index:03d}.config.json")
+        text = json.dumps(config, indent=1, sort_keys=True) + "\n"
+        if os.path.exists(config_path):
+            with open(config_path) as f:
+                if f.read() != text:
+                    fail(f"{args.out} holds a different sweep (point {index:03d} differs); choose another --out")
+        else:
+            with open(config_path, "w") as f:
+                f.write(text)
+        tasks.append((index, params, config, config_path, os.path.join(points_dir, f"{index:03d}.jsonl")))
+
+    print(f"sweep: {len(tasks)} points, {jobs} at once, {threads} thread(s) each", file=sys.stderr)
+
+    def work(task):
+        index, params, config, config_path, events_path = task
+        outcome = run_point(args.eros, events_path, config_path, config.get("runs", 1), threads)
+        print(f"sweep: point {index:03d} ({label(params)}): {outcome}", file=sys.stderr, flush=True)
+        return outcome
+
+    with ThreadPoolExecutor(jobs) as pool:
+        outcomes = list(pool.map(work, tasks))
+
+    rows, curves = [], []
+    for (index, params, _, _, events_path), outcome in zip(tasks, outcomes):
+        events = read_events(events_path)
+        row = summarise(index, params, events)
+        row["outcome"] = outcome
+        rows.append(row)
+        run0 = [e for e in events if e.get("event") == "generation" and e["run_id"] == 0]
+        curves.append(([e["generation"] for e in run0], [e["best_fitness"]["total"] for e in run0]))
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump({"spec": spec, "points": rows}, f, indent=1)
+    parameters = sorted({k for r in rows for k in r["params"]})
+    with open(os.path.join(args.out, "summary.csv"), "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["point"] + parameters + ["runs", "generations", "evaluations", "best_fitness",
+                                                  "best_distance_m", "best_fell", "best_genome", "outcome"])
+        for r in rows:
+            writer.writerow([r["point"]] + [r["params"].get(k, "") for k in parameters] +
+                            [r["runs"], r["generations"], r["evaluations"], r["best_fitness"], r["best_distance_m"],
+                             r["best_fell"], " ".join(f"{g:.4f}" for g in (r["best_genome"] or [])), r["outcome"]])
+    plot(rows, curves, os.path.join(args.out, "summary.png"))
+    failed = [r for r in rows if r["outcome"].startswith("failed")]
+    for r in failed:
+        print(f"sweep: point {r['point']} {r['outcome']}", file=sys.stderr)
+    print(f"sweep: summary in {os.path.join(args.out, 'summary.csv')}, .json and .png", file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""The small sweep example end to end: every point runs, the summary (CSV, JSON, PNG)
+appears, a second run skips every finished point, and a killed point resumes.
+
+    sweep_check.py EROS SPEC
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+eros, spec = sys.argv[1], sys.argv[2]
+sweep = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "sweep.py")
+
+
+def run(out):
+    done = subprocess.run([sys.executable, sweep, spec, "--out", out, "--eros", eros], capture_output=True, text=True)
+    if done.returncode != 0:
+        sys.exit(f"sweep failed: {done.stderr}")
+    return done.stderr
+
+
+def check(condition, message):
+    if not condition:
+        sys.exit(f"sweep_check: {message}")
+
+
+with tempfile.TemporaryDirectory() as out:
+    log = run(out)
+    with open(spec) as f:
+        expected = len(json.load(f)["grid"]["ga.mutation_sigma_fraction"]) * 2 + 1
+    with open(os.path.join(out, "summary.csv")) as f:
+        rows = list(csv.DictReader(f))
+    check(len(rows) == expected, f"{len(rows)} summary rows, expected {expected}")
+    check(all(r["outcome"] == "ran" and float(r["best_fitness"]) < 1 for r in rows), f"bad rows: {rows}")
+    check(os.path.getsize(os.path.join(out, "summary.png")) > 10000, "no plot")
+    check(len(json.load(open(os.path.join(out, "summary.json")))["points"]) == expected, "summary.json")
+    # Finished points are skipped on a second run.
+    log = run(out)
+    check(log.count(": skipped") == expected, f"not every point skipped:\n{log}")
+    # A point killed mid-evolution resumes from its checkpoint to the same result.
+    events = os.path.join(out, "points", "000.jsonl")
+
+    def outcome_of(path):
+        with open(path) as f:
+            parsed = [json.loads(line) for line in f]
+        return [(e["genome"], e["fitness"]) for e in parsed if e["event"] == "evaluation"], \
+               [e["best_genome"] for e in parsed if e["event"] == "done"]
+
+    unbroken = outcome_of(events)
+    for name in os.listdir(os.path.join(out, "points")):
+        if name.startswith("000.jsonl"):
+            os.remove(os.path.join(out, "points", name))
+    child = subprocess.Popen([eros, "evolve", "--config", os.path.join(out, "points", "000.config.json"),
+                              "--out", events, "--threads", "1"], stdout=subprocess.DEVNULL)
+    deadline = time.time() + 60
+    while time.time() < deadline:
+        if os.path.exists(events) and '"generation":1' in open(events).read():
+            break
+        time.sleep(0.01)
+    child.kill()
+    child.wait()
+    log = run(out)
+    check("000" in log and ": resumed" in log, f"the killed point was not resumed:\n{log}")
+    check(outcome_of(events) == unbroken, "the resumed point differs from the unbroken run")
+print("sweep_check: ok")
