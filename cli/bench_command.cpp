@@ -7,6 +7,7 @@
 #include "cli/common.hpp"
 #include "evaluator/benchmark.hpp"
 #include "evaluator/events.hpp"
+#include "server/throughput.hpp"
 
 namespace eros::cli {
 namespace {
@@ -36,7 +37,10 @@ int bench_command(int argc, char** argv) {
       ("episode-seconds", "Length of the timed walking episode (s)",
        cxxopts::value<std::string>()->default_value(std::to_string(defaults.episode_seconds)))
       ("pool-evaluations", "Evaluations (2 s episodes) per pool-scaling batch",
-       cxxopts::value<std::string>()->default_value(std::to_string(defaults.pool_evaluations)));
+       cxxopts::value<std::string>()->default_value(std::to_string(defaults.pool_evaluations)))
+      ("server-evaluations", "Evaluations (2 s episodes) per server-throughput batch (0: skip)",
+       cxxopts::value<std::string>()->default_value("16"))
+      ("only-server", "Measure only the server's throughput against the pool in process");
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
@@ -46,10 +50,37 @@ int bench_command(int argc, char** argv) {
   settings.builds_per_repeat = integer_option(args, "builds");
   settings.episode_seconds = number_option(args, "episode-seconds");
   settings.pool_evaluations = integer_option(args, "pool-evaluations");
+  const int server_evaluations = integer_option(args, "server-evaluations");
+  if (server_evaluations < 0) throw UsageError("--server-evaluations must be >= 0");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
-
   const bool terminal = isatty(STDERR_FILENO);
+
+  nlohmann::json server = nullptr;
+  if (server_evaluations > 0) {
+    if (terminal) std::cerr << "eros bench: server throughput vs the pool in process\n";
+    server::ThroughputSettings t;
+    t.evaluations = server_evaluations;
+    t.repeats = settings.repeats;
+    const server::Throughput r = server::measure_throughput(model, t);
+    server = {{"threads", r.threads},
+              {"evaluations_per_batch", r.evaluations},
+              {"episode_seconds", t.episode_seconds},
+              {"in_process_evaluations_per_s", to_json(r.in_process_eval_per_s)},
+              {"server_evaluations_per_s", to_json(r.server_eval_per_s)},
+              {"server_over_in_process", to_json(r.ratio)}};
+  }
+  nlohmann::json header = {{"date_utc", evaluator::utc_now()},
+                           {"cpu", cpu_model()},
+                           {"hardware_threads", std::thread::hardware_concurrency()},
+                           {"bullet_precision", evaluator::bullet_precision()},
+                           {"repeats", settings.repeats}};
+  if (args.count("only-server")) {
+    header["server_throughput"] = server;
+    print_json_line(header);
+    return 0;
+  }
+
   const evaluator::BenchResult r = evaluator::run_benchmark(model, settings, [&](const std::string& what) {
     if (terminal) std::cerr << "eros bench: " << what << '\n';
   });
@@ -82,6 +113,7 @@ int bench_command(int argc, char** argv) {
                      {"all_threads_evaluations_per_s", to_json(r.pool.all_threads_eval_per_s)},
                      {"ratio", to_json(r.pool.ratio)},
                      {"memory_per_worker_bytes", r.bytes_per_world.median}}},
+                   {"server_throughput", server},
                    {"world_build_teardown_us", to_json(r.build_teardown_us)},
                    {"bytes_per_world", to_json(r.bytes_per_world)}});
   return 0;

@@ -3,7 +3,7 @@ add_library(eros_protocol protocol.cpp)
 target_include_directories(eros_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(eros_protocol PUBLIC nlohmann_json::nlohmann_json)
 
-add_library(eros_server server.cpp line_reader.cpp transport.cpp)
+add_library(eros_server server.cpp line_reader.cpp transport.cpp throughput.cpp)
 target_link_libraries(eros_server PUBLIC eros_protocol eros_evaluator Threads::Threads)
 
 if(EROS_FUZZ)

@@ -239,7 +239,9 @@ TEST_CASE("eros evolve rejects bad arguments") {
 }
 
 TEST_CASE("eros bench prints medians and ranges") {
-  const Run r = run("bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2 --pool-evaluations 2");
+  const Run r = run(
+      "bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2 --pool-evaluations 2 "
+      "--server-evaluations 2");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["standing_step_cost"].size() == 4);
@@ -247,6 +249,7 @@ TEST_CASE("eros bench prints medians and ranges") {
   CHECK(j["bytes_per_world"]["median"].get<double>() > 0);
   CHECK(j["walking_episode"]["wall_ms"]["median"].get<double>() > 0);
   CHECK(j["evaluation_pool"]["ratio"]["median"].get<double>() > 0);
+  CHECK(j["server_throughput"]["server_over_in_process"]["median"].get<double>() > 0);
   CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
 }
 

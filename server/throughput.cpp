@@ -1,0 +1,106 @@
+#include "server/throughput.hpp"
+
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "server/line_reader.hpp"
+#include "server/server.hpp"
+
+namespace eros::server {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Varied genomes inside the default gene range, the same for both ways.
+std::vector<std::vector<double>> genomes(int n) {
+  std::vector<std::vector<double>> out;
+  for (int i = 0; i < n; ++i) {
+    std::vector<double> g(7);
+    for (int k = 0; k < 7; ++k) g[k] = 1.0 + 1.5 * static_cast<double>((i * 7 + k * 3) % 16) / 15.0;
+    out.push_back(g);
+  }
+  return out;
+}
+
+double in_process(evaluator::EvaluationPool& pool, const std::vector<std::vector<double>>& batch,
+                  const evaluator::EpisodeSettings& episode) {
+  std::vector<evaluator::EvaluationJob> jobs;
+  for (const auto& g : batch) jobs.push_back({g, &episode, 0});
+  const auto start = std::chrono::steady_clock::now();
+  pool.evaluate(jobs);
+  return static_cast<double>(batch.size()) / seconds_since(start);
+}
+
+double through_server(Server& server, const std::vector<std::vector<double>>& batch, double episode_seconds) {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0) throw std::runtime_error("socketpair failed");
+  std::thread serving([&] { server.serve(fds[1], fds[1]); });
+  const std::string request = nlohmann::json({{"type", "evaluate"},
+                                              {"id", "bench"},
+                                              {"genomes", batch},
+                                              {"settings", {{"seconds", episode_seconds}}}})
+                                  .dump() +
+                              "\n";
+  const auto start = std::chrono::steady_clock::now();
+  if (::send(fds[0], request.data(), request.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(request.size()))
+    throw std::runtime_error("send failed");
+  LineReader reader(fds[0], 1 << 24);
+  std::string line;
+  std::size_t results = 0;
+  for (;;) {
+    if (reader.next(line, 600000) != LineReader::Status::line) throw std::runtime_error("the server stopped answering");
+    const auto response = nlohmann::json::parse(line);
+    if (response["type"] == "result") ++results;
+    if (response["type"] == "batch_done") break;
+  }
+  const double rate = static_cast<double>(results) / seconds_since(start);
+  ::shutdown(fds[0], SHUT_WR);  // end of input: the session ends
+  serving.join();
+  ::close(fds[0]);
+  ::close(fds[1]);
+  if (results != batch.size()) throw std::runtime_error("the server answered fewer results than genomes");
+  return rate;
+}
+
+}  // namespace
+
+Throughput measure_throughput(const robot_model::RobotModel& model, const ThroughputSettings& s) {
+  if (s.evaluations < 1 || s.repeats < 1 || !(s.episode_seconds > 0) || s.threads < 0)
+    throw std::invalid_argument("throughput: evaluations, repeats and episode_seconds must be positive");
+  ServerSettings server_settings;
+  server_settings.threads = s.threads;
+  server_settings.episode.seconds = s.episode_seconds;
+  Server server(model, server_settings);
+  evaluator::EvaluationPool pool(model, s.threads);
+  const auto batch = genomes(s.evaluations);
+  std::vector<double> direct, served, ratio;
+  for (int r = 0; r < s.repeats; ++r) {
+    // Alternate which goes first, so drift in machine load does not favour one.
+    double a, b;
+    if (r % 2 == 0) {
+      a = in_process(pool, batch, server_settings.episode);
+      b = through_server(server, batch, s.episode_seconds);
+    } else {
+      b = through_server(server, batch, s.episode_seconds);
+      a = in_process(pool, batch, server_settings.episode);
+    }
+    direct.push_back(a);
+    served.push_back(b);
+    ratio.push_back(b / a);
+  }
+  Throughput out;
+  out.threads = pool.threads();
+  out.evaluations = s.evaluations;
+  out.in_process_eval_per_s = evaluator::stat_of(direct);
+  out.server_eval_per_s = evaluator::stat_of(served);
+  out.ratio = evaluator::stat_of(ratio);
+  return out;
+}
+
+}  // namespace eros::server
