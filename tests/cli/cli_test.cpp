@@ -330,7 +330,7 @@ TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in
   for (const std::string mode : {"finish", "cancel"}) {
     INFO(mode);
     const std::string out = dir + "/" + mode + ".jsonl";
-    const int status = std::system(("((echo '" + request + "'; sleep 5) | " + EROS_BINARY +
+    const int status = std::system(("((echo '" + request + "'; sleep 2) | " + EROS_BINARY +
                                     " serve --threads 2 --on-term " + mode + " > " + out + " 2>/dev/null & pid=$!; " +
                                     wait_for_lines(out, 1) + "; kill -TERM $pid; wait $pid; exit $?)")
                                        .c_str());
