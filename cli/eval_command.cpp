@@ -28,6 +28,23 @@ std::vector<double> parse_genome(const std::string& text) {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The SLS network's weights (rnn/elman.hpp: V hidden × inputs, U hidden × hidden, W outputs × hidden).
+nlohmann::json network_json(const rnn::ElmanNetwork& n) {
+  return {{"seed", n.settings().seed},       {"V", matrix_json(n.V())},
+          {"U", matrix_json(n.U())},         {"W", matrix_json(n.W())},
+          {"hidden_bias", matrix_json(n.hidden_bias())}, {"output_bias", matrix_json(n.output_bias())}};
+}
+
 // Key points of the body for stick figures: a point given in a link's frame.
 struct KeyPoint {
   std::string name;
@@ -102,11 +119,14 @@ int eval_command(int argc, char** argv) {
     for (const auto& l : model.links()) links.push_back(l.name);
     nlohmann::json point_names = nlohmann::json::array();
     for (const KeyPoint& p : points) point_names.push_back(p.name);
-    trace_file << nlohmann::json({{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
-                                  {"key_points", point_names},
-                                  {"physics_step_s", settings.world.time_step_s}})
-                      .dump()
-               << '\n';
+    nlohmann::json header = {{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
+                             {"key_points", point_names}, {"physics_step_s", settings.world.time_step_s},
+                             {"sls_initial_weights", nullptr}};
+    if (settings.sls.enabled) {  // the network the episode starts from: same settings, same seed
+      const evaluator::StabilityLearner sls(settings.sls, settings.world.time_step_s);
+      header["sls_initial_weights"] = network_json(sls.network());
+    }
+    trace_file << header.dump() << '\n';
     trace = [&](const evaluator::TickTrace& t) {
       nlohmann::json where = nlohmann::json::array();
       for (const KeyPoint& p : points) where.push_back(vec(t.robot.link_pose_world(p.link) * p.offset_m));

@@ -112,7 +112,12 @@ TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per ti
   CHECK(j["sls"]["learning_steps"] == 49);
   std::ifstream trace(trace_path);
   std::string line;
-  std::getline(trace, line);  // header
+  std::getline(trace, line);
+  const auto header = nlohmann::json::parse(line);  // the network's initial weights are logged
+  REQUIRE(header["sls_initial_weights"].is_object());
+  CHECK(header["sls_initial_weights"]["V"].size() == 4);
+  CHECK(header["sls_initial_weights"]["V"][0].size() == 12);
+  CHECK(header["sls_initial_weights"]["W"].size() == 12);
   int lines = 0;
   while (std::getline(trace, line)) {
     const auto tick = nlohmann::json::parse(line);
@@ -347,6 +352,24 @@ TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in
       CHECK(done["completed"].get<int>() + done["cancelled"].get<int>() == 10);
     }
   }
+}
+
+TEST_CASE("eros serve skips a line over 1 MiB with an error and goes on") {
+  const std::string requests = make_temp_dir() + "/long.jsonl";
+  {
+    std::ofstream out(requests);
+    out << R"({"type":"evaluate","id":"big","genomes":[)";
+    for (int i = 0; i < 40000; ++i) out << (i ? "," : "") << "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";  // 1.2 MB
+    out << "]}\n" << R"({"type":"status","id":"after"})" << '\n';
+  }
+  const Run r = run("serve --threads 1 < " + requests);
+  REQUIRE(r.exit_code == 0);
+  std::stringstream lines(r.out);
+  std::string first, second;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  CHECK(nlohmann::json::parse(first)["code"] == "line_too_long");
+  CHECK(nlohmann::json::parse(second)["id"] == "after");
 }
 
 TEST_CASE("eros serve rejects bad options") {
