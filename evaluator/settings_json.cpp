@@ -54,6 +54,7 @@ std::map<std::string, double*> numeric_fields(EpisodeSettings& s) {
       {"sls.rate_scale_rad_s", &s.sls.rate_scale_rad_s},
       {"sls.sole_scale_n", &s.sls.sole_scale_n},
       {"sls.input_clip", &s.sls.input_clip},
+      {"sls.rate_filter_s", &s.sls.rate_filter_s},
       {"sls.pitch_tilt_gain_rad", &s.sls.pitch_tilt_gain_rad},
       {"sls.roll_tilt_gain_rad", &s.sls.roll_tilt_gain_rad},
       {"sls.pitch_rate_gain_rad", &s.sls.pitch_rate_gain_rad},

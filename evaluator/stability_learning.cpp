@@ -29,6 +29,8 @@ rnn::ElmanSettings network_settings(const StabilitySettings& s) {
 std::string validate(const StabilitySettings& s) {
   for (const double scale : {s.tilt_scale_rad, s.rate_scale_rad_s, s.sole_scale_n, s.input_clip})
     if (!(std::isfinite(scale) && scale > 0)) return "sls scales and input_clip must be positive";
+  if (!(std::isfinite(s.rate_filter_s) && s.rate_filter_s >= 0 && s.rate_filter_s <= 10))
+    return "sls.rate_filter_s must be in [0, 10]";
   for (const double gain :
        {s.pitch_tilt_gain_rad, s.roll_tilt_gain_rad, s.pitch_rate_gain_rad, s.roll_rate_gain_rad, s.sole_gain_rad})
     if (!(std::isfinite(gain) && std::abs(gain) <= 1)) return "sls gains must be in [-1, 1] rad";
@@ -51,7 +53,8 @@ StabilityLearner::StabilityLearner(const StabilitySettings& settings, double tic
       network_(checked_network_settings(settings)),
       input_(kFeedbackChannels),
       desired_(Eigen::VectorXd::Zero(kFeedbackChannels)),
-      ticks_per_period_(std::max(1, static_cast<int>(std::lround(settings.learning_period_s / tick_s)))) {
+      ticks_per_period_(std::max(1, static_cast<int>(std::lround(settings.learning_period_s / tick_s)))),
+      filter_alpha_(settings.rate_filter_s > 0 ? tick_s / (settings.rate_filter_s + tick_s) : 1.0) {
   channel_gain_[kSt1] = settings.pitch_tilt_gain_rad;
   channel_gain_[kSt2] = settings.roll_tilt_gain_rad;
   channel_gain_[kSa1] = settings.pitch_rate_gain_rad;
@@ -62,8 +65,12 @@ StabilityLearner::StabilityLearner(const StabilitySettings& settings, double tic
 void StabilityLearner::normalise(const robot_model::SensorReadings& seen) {
   s_[kSt1] = seen.torso_pitch_rad / settings_.tilt_scale_rad;
   s_[kSt2] = seen.torso_roll_rad / settings_.tilt_scale_rad;
-  s_[kSa1] = seen.torso_angular_velocity_rad_s.y() / settings_.rate_scale_rad_s;  // pitch rate (about y)
-  s_[kSa2] = seen.torso_angular_velocity_rad_s.x() / settings_.rate_scale_rad_s;  // roll rate (about x)
+  if (settings_.rate_filter_s > 0)
+    filtered_rate_ += filter_alpha_ * (seen.torso_angular_velocity_rad_s - filtered_rate_);
+  else
+    filtered_rate_ = seen.torso_angular_velocity_rad_s;  // exactly the raw gyro
+  s_[kSa1] = filtered_rate_.y() / settings_.rate_scale_rad_s;  // pitch rate (about y)
+  s_[kSa2] = filtered_rate_.x() / settings_.rate_scale_rad_s;  // roll rate (about x)
   for (int foot = 0; foot < 2; ++foot) {
     double mean = 0;
     for (int corner = 0; corner < 4; ++corner) mean += seen.sole_force_n[4 * foot + corner] / 4;

@@ -26,6 +26,8 @@ struct StabilitySettings {
   double rate_scale_rad_s = 0.5;   ///< about 2× its RMS angular velocity
   double sole_scale_n = 7.36;      ///< a quarter of the robot's weight
   double input_clip = 3;
+  /// First-order low-pass on the gyro before it enters (s; 0: the raw gyro, as in the paper).
+  double rate_filter_s = 0;
   // Eq. (11) gains: joint correction (rad) per unit normalised channel at q = 1. The sign
   // turns Table 1's α into this body's joint directions (chosen in the simulator, docs/sls.md).
   double pitch_tilt_gain_rad = -0.05;  ///< St_1
@@ -69,6 +71,8 @@ class StabilityLearner {
   rnn::ElmanNetwork network_;
   Channels channel_gain_{};  ///< gain of each channel's kind
   Channels s_{}, q_{};
+  Eigen::Vector3d filtered_rate_ = Eigen::Vector3d::Zero();
+  double filter_alpha_ = 1;
   Eigen::VectorXd input_, desired_;
   int ticks_per_period_;
   int ticks_to_next_ = 0;

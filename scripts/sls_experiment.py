@@ -43,6 +43,8 @@ VARIANTS = {
     "rates x10": {"eta_w": 0.1, "eta_v": 0.2, "eta_u": 0.2},
     "rates x100": {"eta_w": 1.0, "eta_v": 2.0, "eta_u": 2.0},
     "scales x2": {"tilt_scale_rad": 0.1, "rate_scale_rad_s": 1.0, "sole_scale_n": 14.72},
+    "gyro low-pass 20 ms": {"rate_filter_s": 0.02},
+    "gyro low-pass 20 ms, learning off": dict(FROZEN, rate_filter_s=0.02),
 }
 METRICS = [("distance_m", "distance at 9 s (m)"), ("rms_pitch_rate_rad_s", "RMS pitch rate (rad/s)"),
            ("rms_roll_rate_rad_s", "RMS roll rate (rad/s)"), ("rms_pitch_rad", "RMS pitch (rad)"),
@@ -100,9 +102,9 @@ def figure_pair(traces, series, ylabels, title, path):
     fig, axes = plt.subplots(len(series), 1, figsize=(8, 2.6 * len(series)), sharex=True, squeeze=False)
     axes = axes[:, 0]
     for ax, extract, ylabel in zip(axes, series, ylabels):
-        for arm, style in (("off", "tab:gray"), ("sls", "tab:blue")):
+        for arm, style, width in (("sls", "tab:blue", 0.9), ("off", "black", 0.6)):  # off on top, thin
             ticks = traces[arm]
-            ax.plot([t["t"] for t in ticks], [extract(t) for t in ticks], color=style, lw=0.8,
+            ax.plot([t["t"] for t in ticks], [extract(t) for t in ticks], color=style, lw=width,
                     label="without SLS" if arm == "off" else "with SLS")
         pushes = [t["t"] for t in traces["off"] if any(abs(v) > 0 for v in t["push_force_n"])]
         for p in pushes[::25]:
