@@ -150,3 +150,21 @@ TEST_CASE("eval with the SLS on: the default genome walks with the learned gains
   CHECK_FALSE(off.sls.has_value());
   CHECK(r.oscillation.rms_roll_rad < 0.9 * off.oscillation.rms_roll_rad);
 }
+
+TEST_CASE("SLS gyro low-pass: off passes the gyro exactly, on smooths a step with the set time constant") {
+  SensorReadings r;
+  r.torso_angular_velocity_rad_s = {0.5, 0, 0};  // a roll-rate step of one scale
+  StabilitySettings raw;
+  StabilityLearner unfiltered(raw, kTick);
+  unfiltered.observe(r);
+  CHECK(unfiltered.normalised()[3] == 1.0);
+  StabilitySettings smooth = raw;
+  smooth.rate_filter_s = 0.02;
+  StabilityLearner filtered(smooth, kTick);
+  filtered.observe(r);
+  const double alpha = kTick / (0.02 + kTick);
+  CHECK(filtered.normalised()[3] == Approx(alpha));
+  for (int tick = 1; tick < 10; ++tick) filtered.observe(r);  // 20 ms: one time constant
+  CHECK(filtered.normalised()[3] == Approx(1 - std::pow(1 - alpha, 10)));
+  CHECK(filtered.normalised()[3] == Approx(1 - std::exp(-1.0)).epsilon(0.05));
+}
