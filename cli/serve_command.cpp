@@ -10,7 +10,10 @@
 namespace eros::cli {
 namespace {
 std::atomic<bool> terminate_requested{false};
-extern "C" void request_terminate(int) { terminate_requested.store(true); }
+// The first signal asks for a clean shutdown; a second one, while that is under way, exits at once.
+extern "C" void request_terminate(int) {
+  if (terminate_requested.exchange(true)) _exit(130);
+}
 }  // namespace
 
 int serve_command(int argc, char** argv) {
@@ -24,7 +27,10 @@ int serve_command(int argc, char** argv) {
       ("max-batch", "Most genomes in one evaluate request", cxxopts::value<std::string>()->default_value("1024"))
       ("max-line-bytes", "Longest request line", cxxopts::value<std::string>()->default_value("1048576"))
       ("max-clients", "Most TCP clients at once", cxxopts::value<std::string>()->default_value("16"))
-      ("on-term", "On SIGTERM/SIGINT: finish or cancel the in-flight batches",
+      ("max-queued-batches", "Most batches one client may have waiting", cxxopts::value<std::string>()->default_value("64"))
+      ("write-timeout", "Seconds a client may take no output before it is dropped",
+       cxxopts::value<std::string>()->default_value("60"))
+      ("on-term", "On SIGTERM/SIGINT: finish or cancel the in-flight batches (a second signal exits at once)",
        cxxopts::value<std::string>()->default_value("finish"))
       ("sls", "Default of the stability learning system for requests: on or off (default off)",
        cxxopts::value<std::string>())
@@ -42,6 +48,11 @@ int serve_command(int argc, char** argv) {
   if (max_batch < 1) throw UsageError("--max-batch must be at least 1");
   if (max_line < 64) throw UsageError("--max-line-bytes must be at least 64");
   if (max_clients < 1 || max_clients > 1024) throw UsageError("--max-clients must be in [1, 1024]");
+  const int max_queued = integer_option(args, "max-queued-batches");
+  if (max_queued < 1 || max_queued > 100000) throw UsageError("--max-queued-batches must be in [1, 100000]");
+  settings.max_queued_batches = static_cast<std::size_t>(max_queued);
+  settings.write_stall_timeout_s = number_option(args, "write-timeout");
+  if (!(settings.write_stall_timeout_s > 0)) throw UsageError("--write-timeout must be positive");
   settings.limits.max_batch = static_cast<std::size_t>(max_batch);
   settings.max_line_bytes = static_cast<std::size_t>(max_line);
   const std::string on_term = string_option(args, "on-term");

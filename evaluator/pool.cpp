@@ -12,6 +12,7 @@ struct Batch {
   std::vector<std::size_t> finished;
   std::size_t remaining = 0;
   std::condition_variable done;
+  std::atomic<bool> abandoned{false};  ///< the caller's callback threw: skip the rest
 };
 
 EvaluationPool::EvaluationPool(const robot_model::RobotModel& model, int threads) : model_(model) {
@@ -66,7 +67,7 @@ void EvaluationPool::work() {
       queue_.pop_front();
     }
     EvaluationOutcome outcome;
-    if (task.cancel && task.cancel->load()) {
+    if ((task.cancel && task.cancel->load()) || task.batch->abandoned.load()) {
       outcome.cancelled = true;
       outcome.seed = task.job->seed;
       outcome.result.valid = false;
@@ -95,6 +96,7 @@ std::vector<EvaluationOutcome> EvaluationPool::evaluate(
     for (std::size_t i = 0; i < jobs.size(); ++i) queue_.push_back({&jobs[i], i, &batch, cancel});
   }
   wake_.notify_all();
+  std::exception_ptr failure;
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     batch.done.wait(lock, [&] { return !batch.finished.empty() || batch.remaining == 0; });
@@ -102,11 +104,20 @@ std::vector<EvaluationOutcome> EvaluationPool::evaluate(
     ready.swap(batch.finished);
     const bool all_done = batch.remaining == 0;
     lock.unlock();
-    if (on_done)
-      for (std::size_t i : ready) on_done(i, batch.outcomes[i]);
+    if (on_done && !failure) {
+      try {
+        for (std::size_t i : ready) on_done(i, batch.outcomes[i]);
+      } catch (...) {
+        // Workers still hold pointers into this batch and `jobs`: skip what has not started,
+        // wait for the rest, then pass the exception on.
+        failure = std::current_exception();
+        batch.abandoned = true;
+      }
+    }
     lock.lock();
     if (all_done && batch.finished.empty()) break;
   }
+  if (failure) std::rethrow_exception(failure);
   return std::move(batch.outcomes);
 }
 

@@ -9,30 +9,41 @@ namespace eros::server {
 
 LineReader::Status LineReader::next(std::string& line, int timeout_ms) {
   for (;;) {
-    const std::size_t newline = buffer_.find('\n');
+    const std::size_t newline = buffer_.find('\n', start_);
     if (newline != std::string::npos) {
+      const std::size_t begin = start_;
+      start_ = newline + 1;
       const bool skip = discarding_;
       discarding_ = false;
-      if (skip || newline > max_) {
-        buffer_.erase(0, newline + 1);
-        if (skip) continue;
-        return Status::too_long;
-      }
-      line.assign(buffer_, 0, newline);
-      buffer_.erase(0, newline + 1);
-      if (!line.empty() && line.back() == '\r') line.pop_back();
+      std::size_t end = newline;
+      if (end > begin && buffer_[end - 1] == '\r') --end;  // CRLF: the '\r' is not part of the line
+      if (skip) continue;
+      if (end - begin > max_) return Status::too_long;
+      line.assign(buffer_, begin, end - begin);
       return Status::line;
     }
-    if (discarding_) buffer_.clear();
-    if (buffer_.size() > max_) {
+    // Drop what has been consumed (rarely, so that many short lines stay linear).
+    if (start_ > 0 && (start_ >= buffer_.size() || start_ > 65536)) {
+      buffer_.erase(0, start_);
+      start_ = 0;
+    }
+    if (discarding_) {
       buffer_.clear();
+      start_ = 0;
+    }
+    if (buffer_.size() - start_ > max_ + 1) {  // + 1: a trailing '\r' may still belong to a CRLF
+      buffer_.clear();
+      start_ = 0;
       discarding_ = true;
       return Status::too_long;
     }
     if (eof_) {
-      if (buffer_.empty() || discarding_) return Status::eof;
-      line.swap(buffer_);  // a last line without its newline
+      if (buffer_.size() == start_ || discarding_) return Status::eof;
+      line.assign(buffer_, start_, std::string::npos);  // a last line without its newline
       buffer_.clear();
+      start_ = 0;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.size() > max_) return Status::too_long;
       return Status::line;
     }
     pollfd p{fd_, POLLIN, 0};

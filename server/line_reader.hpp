@@ -18,6 +18,7 @@ class LineReader {
   int fd_;
   std::size_t max_;
   std::string buffer_;
+  std::size_t start_ = 0;    ///< where the unread part of buffer_ begins
   bool discarding_ = false;  ///< inside a too-long line: drop bytes up to its newline
   bool eof_ = false;
 };

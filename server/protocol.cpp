@@ -128,7 +128,7 @@ std::variant<Request, ProtocolError> parse_request(const std::string& line, cons
   try {
     if (!request.contains("id")) throw Invalid{"missing_field", "'id' is required (a string or an integer)"};
     if (id.is_null())
-      throw Invalid{"wrong_type", "'id' must be a string of at most 256 characters or an integer, got " + describe(request["id"])};
+      throw Invalid{"wrong_type", "'id' must be a string of at most 256 bytes or an integer, got " + describe(request["id"])};
     if (request.contains("schema")) {
       const nlohmann::json& schema = request["schema"];
       if (!schema.is_number_integer() || schema.get<std::int64_t>() != kProtocolSchema)
@@ -147,6 +147,7 @@ std::variant<Request, ProtocolError> parse_request(const std::string& line, cons
       ShutdownRequest shutdown;
       if (request.contains("in_flight")) {
         const nlohmann::json& mode = request["in_flight"];
+        if (!mode.is_string()) throw Invalid{"wrong_type", "'in_flight' must be a string, got " + describe(mode)};
         if (mode == "cancel")
           shutdown.cancel_in_flight = true;
         else if (mode != "finish")

@@ -1,9 +1,11 @@
 #include "server/server.hpp"
 
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <deque>
 #include <thread>
 
@@ -17,43 +19,60 @@ struct Server::Session {
   explicit Session(int fd) : out_fd(fd) {}
   int out_fd;
   std::mutex write_mutex;
-  bool broken = false;               ///< a write failed: the client is gone
+  std::atomic<bool> broken{false};   ///< a write failed or stalled: the client is gone
   std::atomic<bool> cancel{false};   ///< skip the jobs not yet started
   std::mutex queue_mutex;
   std::condition_variable queue_changed;
   std::deque<std::pair<nlohmann::json, EvaluateRequest>> queue;
   bool closing = false;              ///< no more requests will come
   bool busy = false;                 ///< a batch is running
+  std::vector<nlohmann::json> shutdown_ids;  ///< shutdown requests of this client, answered at the end
 
-  /// Writes one whole line or nothing more: a failed write marks the client gone.
-  bool write(const nlohmann::json& message) {
-    const std::string line = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
-    std::lock_guard<std::mutex> lock(write_mutex);
-    if (broken) return false;
-    std::size_t sent = 0;
-    while (sent < line.size()) {
-      ssize_t n = ::send(out_fd, line.data() + sent, line.size() - sent, MSG_NOSIGNAL);
-      if (n < 0 && errno == ENOTSOCK) n = ::write(out_fd, line.data() + sent, line.size() - sent);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        broken = true;
-        cancel = true;
-        return false;
-      }
-      sent += static_cast<std::size_t>(n);
-    }
-    return true;
-  }
   bool idle() {
     std::lock_guard<std::mutex> lock(queue_mutex);
     return queue.empty() && !busy;
   }
 };
 
+bool Server::write(Session& session, const nlohmann::json& message) {
+  const std::string line = message.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
+  std::lock_guard<std::mutex> lock(session.write_mutex);
+  if (session.broken) return false;
+  // Whole line or nothing more; never blocked for good by a client that stops reading: wait
+  // for room in steps, and give up after the stall timeout (a few seconds once shutting down).
+  std::size_t sent = 0;
+  auto stalled_since = std::chrono::steady_clock::now();
+  while (sent < line.size()) {
+    pollfd p{session.out_fd, POLLOUT, 0};
+    const int ready = ::poll(&p, 1, 100);
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0 || !(p.revents & POLLOUT)) {
+      if (p.revents & (POLLERR | POLLHUP | POLLNVAL)) break;
+      const double limit = check_terminate() ? std::min(2.0, settings_.write_stall_timeout_s) : settings_.write_stall_timeout_s;
+      if (std::chrono::duration<double>(std::chrono::steady_clock::now() - stalled_since).count() > limit) break;
+      continue;
+    }
+    // At most PIPE_BUF per write: with POLLOUT set, a pipe takes that much without blocking.
+    const std::size_t chunk = std::min<std::size_t>(line.size() - sent, PIPE_BUF);
+    ssize_t n = ::send(session.out_fd, line.data() + sent, chunk, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0 && errno == ENOTSOCK) n = ::write(session.out_fd, line.data() + sent, chunk);
+    if (n < 0 && (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK)) continue;
+    if (n <= 0) break;
+    sent += static_cast<std::size_t>(n);
+    stalled_since = std::chrono::steady_clock::now();
+  }
+  if (sent == line.size()) return true;
+  session.broken = true;
+  session.cancel = true;
+  return false;
+}
+
 std::string validate(const ServerSettings& s) {
   if (s.threads < 0 || s.threads > 1024) return "threads must be in [0, 1024]";
   if (s.limits.max_batch < 1 || s.limits.max_batch > 1000000) return "max_batch must be in [1, 1000000]";
   if (s.max_line_bytes < 64 || s.max_line_bytes > (std::size_t{1} << 30)) return "max_line_bytes must be in [64, 2^30]";
+  if (s.max_queued_batches < 1 || s.max_queued_batches > 100000) return "max_queued_batches must be in [1, 100000]";
+  if (!(s.write_stall_timeout_s > 0)) return "write_stall_timeout_s must be positive";
   return evaluator::validate(s.episode);
 }
 
@@ -70,15 +89,19 @@ Server::Server(const robot_model::RobotModel& model, const ServerSettings& setti
     : model_(model), settings_(checked(settings)), pool_(model, settings_.threads) {}
 
 bool Server::check_terminate() {
-  if (settings_.terminate && settings_.terminate->load() && !shutting_down()) shut_down(settings_.cancel_on_terminate);
+  // A signal applies once, even after a shutdown request began (it may ask to cancel).
+  if (settings_.terminate && settings_.terminate->load() && !terminate_applied_.exchange(true))
+    shut_down(settings_.cancel_on_terminate);
   return shutting_down();
 }
 
 void Server::shut_down(bool cancel) {
-  shutting_down_ = true;
-  if (!cancel) return;
   std::lock_guard<std::mutex> lock(mutex_);
-  for (Session* s : sessions_) s->cancel = true;
+  shutting_down_ = true;
+  if (cancel) {
+    cancelling_ = true;
+    for (Session* s : sessions_) s->cancel = true;
+  }
 }
 
 void Server::wait_idle() {
@@ -134,7 +157,7 @@ void Server::run_batch(Session& session, const nlohmann::json& id, const Evaluat
         line["index"] = index;
         line.update(evaluator::result_fields(outcome.result));
         line["wall_ms"] = outcome.wall_ms;
-        session.write(line);
+        write(session, line);
       },
       &session.cancel);
   nlohmann::json done = response("batch_done", id);
@@ -142,7 +165,7 @@ void Server::run_batch(Session& session, const nlohmann::json& id, const Evaluat
   done["completed"] = completed;
   done["cancelled"] = cancelled;
   done["wall_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  session.write(done);
+  write(session, done);
 }
 
 void Server::run_batches(Session& session) {
@@ -156,7 +179,11 @@ void Server::run_batches(Session& session) {
       session.queue.pop_front();
       session.busy = true;
     }
-    run_batch(session, next.first, next.second);
+    try {
+      run_batch(session, next.first, next.second);
+    } catch (const std::exception& e) {  // out of memory, say: answer, and keep the server up
+      write(session, error_response({next.first, "internal", std::string("the batch failed: ") + e.what()}));
+    }
     {
       std::lock_guard<std::mutex> lock(session.queue_mutex);
       session.busy = false;
@@ -172,10 +199,10 @@ void Server::serve(int in_fd, int out_fd) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     sessions_.insert(&session);
+    if (cancelling_) session.cancel = true;
   }
   std::thread executor([&] { run_batches(session); });
   LineReader reader(in_fd, settings_.max_line_bytes);
-  std::optional<nlohmann::json> shutdown_id;
   std::string line;
   for (;;) {
     if (session.broken || (check_terminate() && session.idle())) break;
@@ -183,7 +210,7 @@ void Server::serve(int in_fd, int out_fd) {
     if (got == LineReader::Status::timeout) continue;
     if (got == LineReader::Status::eof || got == LineReader::Status::error) break;
     if (got == LineReader::Status::too_long) {
-      session.write(error_response({nullptr, "line_too_long",
+      write(session, error_response({nullptr, "line_too_long",
                                     "a request line is longer than " + std::to_string(settings_.max_line_bytes) +
                                         " bytes; it was skipped"}));
       continue;
@@ -191,26 +218,37 @@ void Server::serve(int in_fd, int out_fd) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines are no requests
     auto parsed = parse_request(line, settings_.limits);
     if (auto* error = std::get_if<ProtocolError>(&parsed)) {
-      session.write(error_response(*error));
+      write(session, error_response(*error));
       continue;
     }
     Request& request = std::get<Request>(parsed);
     if (std::holds_alternative<StatusRequest>(request.body)) {
-      session.write(status(request.id));
-    } else if (const auto* shutdown = std::get_if<ShutdownRequest>(&request.body)) {
-      shut_down(shutdown->cancel_in_flight);
-      shutdown_id = request.id;
-    } else if (shutting_down()) {
-      session.write(error_response({request.id, "shutting_down", "the server is shutting down and takes no new batches"}));
-    } else {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++batches_in_flight_;
-      }
-      std::lock_guard<std::mutex> lock(session.queue_mutex);
-      session.queue.emplace_back(request.id, std::move(std::get<EvaluateRequest>(request.body)));
-      session.queue_changed.notify_all();
+      write(session, status(request.id));
+      continue;
     }
+    if (const auto* shutdown = std::get_if<ShutdownRequest>(&request.body)) {
+      shut_down(shutdown->cancel_in_flight);
+      session.shutdown_ids.push_back(request.id);
+      continue;
+    }
+    std::unique_lock<std::mutex> server_lock(mutex_);  // checked and counted together: no batch slips past a shutdown
+    if (shutting_down()) {
+      server_lock.unlock();
+      write(session, error_response({request.id, "shutting_down", "the server is shutting down and takes no new batches"}));
+      continue;
+    }
+    std::unique_lock<std::mutex> queue_lock(session.queue_mutex);
+    if (session.queue.size() >= settings_.max_queued_batches) {
+      queue_lock.unlock();
+      server_lock.unlock();
+      write(session, error_response({request.id, "queue_full",
+                                     "this client already has " + std::to_string(settings_.max_queued_batches) +
+                                         " batches waiting (eros serve --max-queued-batches); wait for a batch_done"}));
+      continue;
+    }
+    ++batches_in_flight_;
+    session.queue.emplace_back(request.id, std::move(std::get<EvaluateRequest>(request.body)));
+    session.queue_changed.notify_all();
   }
   {
     std::lock_guard<std::mutex> lock(session.queue_mutex);
@@ -218,11 +256,11 @@ void Server::serve(int in_fd, int out_fd) {
     session.queue_changed.notify_all();
   }
   executor.join();
-  if (shutdown_id) {
-    wait_idle();  // every client's in-flight batches answered (or cancelled)
-    nlohmann::json done = response("shutdown", *shutdown_id);
+  if (!session.shutdown_ids.empty()) wait_idle();  // every client's in-flight batches answered (or cancelled)
+  for (const nlohmann::json& id : session.shutdown_ids) {
+    nlohmann::json done = response("shutdown", id);
     done["evaluations_done"] = pool_.evaluations_done();
-    session.write(done);
+    write(session, done);
   }
   std::lock_guard<std::mutex> lock(mutex_);
   sessions_.erase(&session);

@@ -37,10 +37,22 @@ double in_process(evaluator::EvaluationPool& pool, const std::vector<std::vector
   return static_cast<double>(batch.size()) / seconds_since(start);
 }
 
+// Ends the session and frees the socket pair however the measurement ends.
+struct SocketSession {
+  int fds[2] = {-1, -1};
+  std::thread serving;
+  ~SocketSession() {
+    if (fds[0] >= 0) ::shutdown(fds[0], SHUT_RDWR);  // end of input: the session ends
+    if (serving.joinable()) serving.join();
+    for (const int fd : fds)
+      if (fd >= 0) ::close(fd);
+  }
+};
+
 double through_server(Server& server, const std::vector<std::vector<double>>& batch, double episode_seconds) {
-  int fds[2];
-  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) != 0) throw std::runtime_error("socketpair failed");
-  std::thread serving([&] { server.serve(fds[1], fds[1]); });
+  SocketSession session;
+  if (::socketpair(AF_UNIX, SOCK_STREAM, 0, session.fds) != 0) throw std::runtime_error("socketpair failed");
+  session.serving = std::thread([&] { server.serve(session.fds[1], session.fds[1]); });
   const std::string request = nlohmann::json({{"type", "evaluate"},
                                               {"id", "bench"},
                                               {"genomes", batch},
@@ -48,9 +60,9 @@ double through_server(Server& server, const std::vector<std::vector<double>>& ba
                                   .dump() +
                               "\n";
   const auto start = std::chrono::steady_clock::now();
-  if (::send(fds[0], request.data(), request.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(request.size()))
+  if (::send(session.fds[0], request.data(), request.size(), MSG_NOSIGNAL) != static_cast<ssize_t>(request.size()))
     throw std::runtime_error("send failed");
-  LineReader reader(fds[0], 1 << 24);
+  LineReader reader(session.fds[0], 1 << 24);
   std::string line;
   std::size_t results = 0;
   for (;;) {
@@ -58,12 +70,9 @@ double through_server(Server& server, const std::vector<std::vector<double>>& ba
     const auto response = nlohmann::json::parse(line);
     if (response["type"] == "result") ++results;
     if (response["type"] == "batch_done") break;
+    if (response["type"] == "error") throw std::runtime_error("the server refused the batch: " + line);
   }
   const double rate = static_cast<double>(results) / seconds_since(start);
-  ::shutdown(fds[0], SHUT_WR);  // end of input: the session ends
-  serving.join();
-  ::close(fds[0]);
-  ::close(fds[1]);
   if (results != batch.size()) throw std::runtime_error("the server answered fewer results than genomes");
   return rate;
 }

@@ -12,6 +12,8 @@
 #include <list>
 #include <memory>
 #include <stdexcept>
+#include <chrono>
+#include <system_error>
 #include <thread>
 
 namespace eros::server {
@@ -66,7 +68,11 @@ void serve_tcp(Server& server, int port, int max_clients, const std::function<vo
       continue;
     }
     const int fd = ::accept4(listener, nullptr, nullptr, SOCK_CLOEXEC);
-    if (fd < 0) continue;
+    if (fd < 0) {
+      if (errno == EMFILE || errno == ENFILE || errno == ENOBUFS || errno == ENOMEM)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));  // out of descriptors: do not spin
+      continue;
+    }
     reap();
     if (static_cast<int>(connections.size()) >= max_clients) {
       refuse(fd, "the server already has " + std::to_string(max_clients) + " clients (eros serve --max-clients)");
@@ -74,12 +80,17 @@ void serve_tcp(Server& server, int port, int max_clients, const std::function<vo
     }
     auto connection = std::make_unique<Connection>();
     Connection& c = *connection;
-    c.thread = std::thread([&server, &c, fd] {
-      server.serve(fd, fd);
-      ::shutdown(fd, SHUT_RDWR);
-      ::close(fd);
-      c.finished = true;
-    });
+    try {
+      c.thread = std::thread([&server, &c, fd] {
+        server.serve(fd, fd);
+        ::shutdown(fd, SHUT_RDWR);
+        ::close(fd);
+        c.finished = true;
+      });
+    } catch (const std::system_error&) {  // no thread to be had: refuse this client, keep the others
+      refuse(fd, "the server cannot start a thread for another client");
+      continue;
+    }
     connections.push_back(std::move(connection));
   }
   ::close(listener);

@@ -10,6 +10,7 @@ add_executable(eros_tests
   evaluator/benchmark_test.cpp
   evaluator/fitness_test.cpp
   evaluator/episode_test.cpp
+  evaluator/pool_test.cpp
   evaluator/stability_learning_test.cpp
   evaluator/disturbance_test.cpp
   evaluator/evolution_test.cpp

@@ -234,3 +234,47 @@ TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-fl
   client.join();
   CHECK(server.shutting_down());
 }
+
+TEST_CASE("server: a client may queue only so many batches; the rest get queue_full") {
+  auto settings = small_settings();
+  settings.max_queued_batches = 2;
+  eros::server::Server server(eros::test::eros_model(), settings);
+  Client client(server);
+  for (int i = 0; i < 6; ++i) client.send(evaluate(i, {kGenomeA}, R"({"seconds":0.3})"));
+  int full = 0, done = 0;
+  while (done + full < 6) {
+    const json line = client.receive();
+    if (line["type"] == "error") {
+      CHECK(line["code"] == "queue_full");
+      ++full;
+    }
+    if (line["type"] == "batch_done") ++done;
+  }
+  CHECK(full >= 3);  // one running, two waiting: at least three refused
+  CHECK(done == 6 - full);
+}
+
+TEST_CASE("server: a client that stops reading is dropped after the write timeout; others go on") {
+  auto settings = small_settings();
+  settings.write_stall_timeout_s = 0.5;
+  eros::server::Server server(eros::test::eros_model(), settings);
+  std::vector<std::string> many(400, kGenomeA);
+  int fds[2];
+  REQUIRE(::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) == 0);
+  const int small = 4096;
+  ::setsockopt(fds[0], SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  ::setsockopt(fds[1], SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
+  std::thread stalled([&] { server.serve(fds[1], fds[1]); });
+  const std::string request = evaluate("flood", many, R"({"seconds":0.004})") + "\n";
+  REQUIRE(::send(fds[0], request.data(), request.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(request.size()));
+  ::shutdown(fds[0], SHUT_WR);  // no more requests, and it never reads
+  {
+    Client other(server);
+    other.send(evaluate("other", {kGenomeB}, R"({"seconds":0.2})"));
+    CHECK(other.receive_until("batch_done", "other").back()["completed"] == 1);
+  }
+  stalled.join();  // the session gave up on its client instead of blocking for good
+  CHECK(server.status(0)["batches_in_flight"] == 0);
+  ::close(fds[0]);
+  ::close(fds[1]);
+}
