@@ -38,7 +38,6 @@ add_subdirectory(robot_model)
 add_subdirectory(rnn)
 add_subdirectory(ga)
 add_subdirectory(evaluator)
-add_subdirectory(server)
 add_subdirectory(cli)
 
 if(EROS_BUILD_TESTS)

@@ -7,7 +7,7 @@
 #include "cli/common.hpp"
 #include "evaluator/benchmark.hpp"
 #include "evaluator/events.hpp"
-#include "server/throughput.hpp"
+#include "evaluator/server_throughput.hpp"
 
 namespace eros::cli {
 namespace {
@@ -59,10 +59,10 @@ int bench_command(int argc, char** argv) {
   nlohmann::json server = nullptr;
   if (server_evaluations > 0) {
     if (terminal) std::cerr << "eros bench: server throughput vs the pool in process\n";
-    server::ThroughputSettings t;
+    evaluator::ServerThroughputSettings t;
     t.evaluations = server_evaluations;
     t.repeats = settings.repeats;
-    const server::Throughput r = server::measure_throughput(model, t);
+    const evaluator::ServerThroughput r = evaluator::measure_server_throughput(model, t);
     server = {{"threads", r.threads},
               {"evaluations_per_batch", r.evaluations},
               {"episode_seconds", t.episode_seconds},

@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "server/transport.hpp"
+#include "evaluator/server_transport.hpp"
 
 namespace eros::cli {
 namespace {
@@ -40,7 +40,7 @@ int serve_command(int argc, char** argv) {
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
-  server::ServerSettings settings;
+  evaluator::ServerSettings settings;
   settings.threads = integer_option(args, "threads");
   const int max_batch = integer_option(args, "max-batch");
   const int max_line = integer_option(args, "max-line-bytes");
@@ -60,7 +60,7 @@ int serve_command(int argc, char** argv) {
   settings.cancel_on_terminate = on_term == "cancel";
   apply_settings_option(args, settings.episode);
   if (args.count("sls")) settings.episode.sls.enabled = on_off_option(args, "sls");
-  if (const std::string why = server::validate(settings); !why.empty()) throw UsageError(why);
+  if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   int port = -1;
   if (args.count("listen")) {
     port = integer_option(args, "listen");
@@ -72,12 +72,12 @@ int serve_command(int argc, char** argv) {
   std::signal(SIGTERM, request_terminate);
   std::signal(SIGINT, request_terminate);
   std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
-  server::Server server(model, settings);
+  evaluator::Server server(model, settings);
   if (port < 0) {
-    server::serve_stdio(server);
+    evaluator::serve_stdio(server);
   } else {
-    server::serve_tcp(server, port, max_clients, [](int bound) {
-      nlohmann::json line = server::response("listening", nullptr);
+    evaluator::serve_tcp(server, port, max_clients, [](int bound) {
+      nlohmann::json line = evaluator::server_response("listening", nullptr);
       line["host"] = "127.0.0.1";
       line["port"] = bound;
       std::cout << line.dump() << std::endl;

@@ -16,11 +16,11 @@ add_executable(eros_tests
   evaluator/evolution_test.cpp
   ga/ssga_test.cpp
   rnn/elman_test.cpp
-  server/protocol_test.cpp
-  server/server_test.cpp
+  evaluator/server_protocol_test.cpp
+  evaluator/server_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(eros_tests PRIVATE eros_server eros_evaluator eros_rnn Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
+target_link_libraries(eros_tests PRIVATE eros_evaluator eros_rnn Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
 target_compile_definitions(eros_tests PRIVATE
   EROS_BINARY="$<TARGET_FILE:eros>"
   EROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

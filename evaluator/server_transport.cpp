@@ -1,4 +1,4 @@
-#include "server/transport.hpp"
+#include "evaluator/server_transport.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -16,7 +16,7 @@
 #include <system_error>
 #include <thread>
 
-namespace eros::server {
+namespace eros::evaluator {
 
 void serve_stdio(Server& server) { server.serve(STDIN_FILENO, STDOUT_FILENO); }
 
@@ -97,4 +97,4 @@ void serve_tcp(Server& server, int port, int max_clients, const std::function<vo
   for (auto& c : connections) c->thread.join();
 }
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

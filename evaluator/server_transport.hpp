@@ -5,9 +5,9 @@
 #include <functional>
 #include <string>
 
-#include "server/server.hpp"
+#include "evaluator/server.hpp"
 
-namespace eros::server {
+namespace eros::evaluator {
 
 /// One client on stdin/stdout, until it ends its input or the server shuts down.
 void serve_stdio(Server& server);
@@ -18,4 +18,4 @@ void serve_stdio(Server& server);
 /// the port actually bound. Throws std::runtime_error when it cannot listen.
 void serve_tcp(Server& server, int port, int max_clients, const std::function<void(int port)>& on_listening);
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

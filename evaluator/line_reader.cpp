@@ -1,11 +1,11 @@
-#include "server/line_reader.hpp"
+#include "evaluator/line_reader.hpp"
 
 #include <poll.h>
 #include <unistd.h>
 
 #include <cerrno>
 
-namespace eros::server {
+namespace eros::evaluator {
 
 LineReader::Status LineReader::next(std::string& line, int timeout_ms) {
   for (;;) {
@@ -70,4 +70,4 @@ LineReader::Status LineReader::next(std::string& line, int timeout_ms) {
   }
 }
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

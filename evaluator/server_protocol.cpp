@@ -1,11 +1,11 @@
-#include "server/protocol.hpp"
+#include "evaluator/server_protocol.hpp"
 
 #include <cmath>
 #include <limits>
 #include <set>
 #include <sstream>
 
-namespace eros::server {
+namespace eros::evaluator {
 namespace {
 
 struct Invalid {
@@ -53,7 +53,7 @@ double number_in(const nlohmann::json& value, const std::string& field, double l
   return v;
 }
 
-EvaluateRequest parse_evaluate(const nlohmann::json& request, const Limits& limits) {
+EvaluateRequest parse_evaluate(const nlohmann::json& request, const RequestLimits& limits) {
   only_fields(request, {"type", "id", "schema", "genomes", "settings"}, "");
   EvaluateRequest out;
   if (!request.contains("genomes")) throw Invalid{"missing_field", "'genomes' is required for an evaluate request"};
@@ -114,7 +114,7 @@ EvaluateRequest parse_evaluate(const nlohmann::json& request, const Limits& limi
 
 }  // namespace
 
-std::variant<Request, ProtocolError> parse_request(const std::string& line, const Limits& limits) {
+std::variant<Request, ProtocolError> parse_request(const std::string& line, const RequestLimits& limits) {
   nlohmann::json request;
   try {
     request = nlohmann::json::parse(line);
@@ -163,12 +163,12 @@ std::variant<Request, ProtocolError> parse_request(const std::string& line, cons
   }
 }
 
-nlohmann::json response(const std::string& type, const nlohmann::json& id) {
+nlohmann::json server_response(const std::string& type, const nlohmann::json& id) {
   return {{"type", type}, {"id", id}, {"schema", kProtocolSchema}};
 }
 
 nlohmann::json error_response(const ProtocolError& error) {
-  nlohmann::json out = response("error", error.id);
+  nlohmann::json out = server_response("error", error.id);
   out["code"] = error.code;
   // The parser's message may quote raw input bytes: keep the line valid UTF-8.
   out["message"] = nlohmann::json::parse(
@@ -176,4 +176,4 @@ nlohmann::json error_response(const ProtocolError& error) {
   return out;
 }
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

@@ -6,22 +6,22 @@
 #include "evaluator/benchmark.hpp"
 #include "robot_model/robot_model.hpp"
 
-namespace eros::server {
+namespace eros::evaluator {
 
-struct ThroughputSettings {
+struct ServerThroughputSettings {
   int evaluations = 16;           ///< genomes per batch
   double episode_seconds = 2.0;
   int threads = 0;                ///< 0: every hardware thread
   int repeats = 5;
 };
 
-struct Throughput {
+struct ServerThroughput {
   int threads = 0, evaluations = 0;
   evaluator::Stat in_process_eval_per_s;
   evaluator::Stat server_eval_per_s;
   evaluator::Stat ratio;  ///< server / in process, per repeat
 };
 
-Throughput measure_throughput(const robot_model::RobotModel& model, const ThroughputSettings& settings);
+ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& settings);
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

@@ -1,4 +1,4 @@
-#include "server/throughput.hpp"
+#include "evaluator/server_throughput.hpp"
 
 #include <sys/socket.h>
 #include <unistd.h>
@@ -7,10 +7,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "server/line_reader.hpp"
-#include "server/server.hpp"
+#include "evaluator/line_reader.hpp"
+#include "evaluator/server.hpp"
 
-namespace eros::server {
+namespace eros::evaluator {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
@@ -79,7 +79,7 @@ double through_server(Server& server, const std::vector<std::vector<double>>& ba
 
 }  // namespace
 
-Throughput measure_throughput(const robot_model::RobotModel& model, const ThroughputSettings& s) {
+ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& s) {
   if (s.evaluations < 1 || s.repeats < 1 || !(s.episode_seconds > 0) || s.threads < 0)
     throw std::invalid_argument("throughput: evaluations, repeats and episode_seconds must be positive");
   ServerSettings server_settings;
@@ -103,7 +103,7 @@ Throughput measure_throughput(const robot_model::RobotModel& model, const Throug
     served.push_back(b);
     ratio.push_back(b / a);
   }
-  Throughput out;
+  ServerThroughput out;
   out.threads = pool.threads();
   out.evaluations = s.evaluations;
   out.in_process_eval_per_s = evaluator::stat_of(direct);
@@ -112,4 +112,4 @@ Throughput measure_throughput(const robot_model::RobotModel& model, const Throug
   return out;
 }
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

@@ -1,4 +1,4 @@
-#include "server/server.hpp"
+#include "evaluator/server.hpp"
 
 #include <poll.h>
 #include <sys/socket.h>
@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "evaluator/events.hpp"
-#include "server/line_reader.hpp"
+#include "evaluator/line_reader.hpp"
 
-namespace eros::server {
+namespace eros::evaluator {
 
 // One client: its output stream and its queue of accepted batches, run in order.
 struct Server::Session {
@@ -110,7 +110,7 @@ void Server::wait_idle() {
 }
 
 nlohmann::json Server::status(const nlohmann::json& id) const {
-  nlohmann::json out = response("status", id);
+  nlohmann::json out = server_response("status", id);
   std::lock_guard<std::mutex> lock(mutex_);
   out["threads"] = pool_.threads();
   out["queue_depth"] = pool_.queue_depth();
@@ -153,14 +153,14 @@ void Server::run_batch(Session& session, const nlohmann::json& id, const Evaluat
           return;
         }
         ++completed;
-        nlohmann::json line = response("result", id);
+        nlohmann::json line = server_response("result", id);
         line["index"] = index;
         line.update(evaluator::result_fields(outcome.result));
         line["wall_ms"] = outcome.wall_ms;
         write(session, line);
       },
       &session.cancel);
-  nlohmann::json done = response("batch_done", id);
+  nlohmann::json done = server_response("batch_done", id);
   done["count"] = jobs.size();
   done["completed"] = completed;
   done["cancelled"] = cancelled;
@@ -258,7 +258,7 @@ void Server::serve(int in_fd, int out_fd) {
   executor.join();
   if (!session.shutdown_ids.empty()) wait_idle();  // every client's in-flight batches answered (or cancelled)
   for (const nlohmann::json& id : session.shutdown_ids) {
-    nlohmann::json done = response("shutdown", id);
+    nlohmann::json done = server_response("shutdown", id);
     done["evaluations_done"] = pool_.evaluations_done();
     write(session, done);
   }
@@ -266,4 +266,4 @@ void Server::serve(int in_fd, int out_fd) {
   sessions_.erase(&session);
 }
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

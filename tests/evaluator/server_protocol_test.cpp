@@ -3,28 +3,28 @@
 
 #include <catch2/catch.hpp>
 
-#include "server/protocol.hpp"
+#include "evaluator/server_protocol.hpp"
 
-using eros::server::EvaluateRequest;
-using eros::server::Limits;
-using eros::server::ProtocolError;
-using eros::server::Request;
+using eros::evaluator::EvaluateRequest;
+using eros::evaluator::RequestLimits;
+using eros::evaluator::ProtocolError;
+using eros::evaluator::Request;
 
 namespace {
 const std::string kGenome = "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";
 
-ProtocolError error_of(const std::string& line, const Limits& limits = {}) {
-  auto parsed = eros::server::parse_request(line, limits);
+ProtocolError error_of(const std::string& line, const RequestLimits& limits = {}) {
+  auto parsed = eros::evaluator::parse_request(line, limits);
   REQUIRE(std::holds_alternative<ProtocolError>(parsed));
   return std::get<ProtocolError>(parsed);
 }
 }  // namespace
 
 TEST_CASE("protocol: a full evaluate request parses with its overrides") {
-  const auto parsed = eros::server::parse_request(
+  const auto parsed = eros::evaluator::parse_request(
       R"({"type":"evaluate","id":"run-7","schema":1,"genomes":[)" + kGenome +
           R"(,[1,2.5,1,2.5,1,2.5,1]],"settings":{"seconds":2.5,"sls":true,"seed":9,"v_target":0.4,"epsilon":[0.1,0.2,0.3]}})",
-      Limits{});
+      RequestLimits{});
   REQUIRE(std::holds_alternative<Request>(parsed));
   const Request& r = std::get<Request>(parsed);
   CHECK(r.id == "run-7");
@@ -39,12 +39,12 @@ TEST_CASE("protocol: a full evaluate request parses with its overrides") {
 }
 
 TEST_CASE("protocol: status and shutdown requests") {
-  const auto status = eros::server::parse_request(R"({"type":"status","id":3})", Limits{});
+  const auto status = eros::evaluator::parse_request(R"({"type":"status","id":3})", RequestLimits{});
   REQUIRE(std::holds_alternative<Request>(status));
   CHECK(std::get<Request>(status).id == 3);
-  const auto shutdown = eros::server::parse_request(R"({"type":"shutdown","id":4,"in_flight":"cancel"})", Limits{});
+  const auto shutdown = eros::evaluator::parse_request(R"({"type":"shutdown","id":4,"in_flight":"cancel"})", RequestLimits{});
   REQUIRE(std::holds_alternative<Request>(shutdown));
-  CHECK(std::get<eros::server::ShutdownRequest>(std::get<Request>(shutdown).body).cancel_in_flight);
+  CHECK(std::get<eros::evaluator::ShutdownRequest>(std::get<Request>(shutdown).body).cancel_in_flight);
 }
 
 TEST_CASE("protocol: each bad request gets its own code and a message naming the field") {
@@ -103,12 +103,12 @@ TEST_CASE("protocol: each bad request gets its own code and a message naming the
     CHECK(e.code == c.code);
     CHECK_THAT(e.message, Catch::Contains(c.says));
     CHECK(e.id.is_null() != c.has_id);
-    CHECK_NOTHROW(eros::server::error_response(e).dump());
+    CHECK_NOTHROW(eros::evaluator::error_response(e).dump());
   }
 }
 
 TEST_CASE("protocol: a batch over the limit is refused before anything runs") {
-  Limits limits;
+  RequestLimits limits;
   limits.max_batch = 2;
   std::string genomes = kGenome + "," + kGenome + "," + kGenome;
   const ProtocolError e = error_of(R"({"type":"evaluate","id":"b","genomes":[)" + genomes + "]}", limits);
@@ -120,6 +120,6 @@ TEST_CASE("protocol: a batch over the limit is refused before anything runs") {
 TEST_CASE("protocol: invalid UTF-8 quoted in an error still gives a valid JSON line") {
   const ProtocolError e = error_of("{\"type\":\xff\xfe}");
   CHECK(e.code == "invalid_json");
-  const std::string line = eros::server::error_response(e).dump();
+  const std::string line = eros::evaluator::error_response(e).dump();
   CHECK(nlohmann::json::parse(line)["code"] == "invalid_json");
 }

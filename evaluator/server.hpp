@@ -14,13 +14,13 @@
 
 #include "evaluator/episode.hpp"
 #include "evaluator/pool.hpp"
-#include "server/protocol.hpp"
+#include "evaluator/server_protocol.hpp"
 
-namespace eros::server {
+namespace eros::evaluator {
 
 struct ServerSettings {
   int threads = 0;                          ///< pool workers; 0: every hardware thread
-  Limits limits;                            ///< batch size, gene range, episode length
+  RequestLimits limits;                            ///< batch size, gene range, episode length
   std::size_t max_line_bytes = 1 << 20;     ///< a longer request line is refused
   std::size_t max_queued_batches = 64;      ///< per client, accepted and not yet started
   double write_stall_timeout_s = 60;        ///< a client that takes no output for this long is dropped
@@ -73,4 +73,4 @@ class Server {
   long long batches_in_flight_ = 0;  ///< accepted and not yet answered, all sessions
 };
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

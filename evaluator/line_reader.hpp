@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <string>
 
-namespace eros::server {
+namespace eros::evaluator {
 
 class LineReader {
  public:
@@ -23,4 +23,4 @@ class LineReader {
   bool eof_ = false;
 };
 
-}  // namespace eros::server
+}  // namespace eros::evaluator

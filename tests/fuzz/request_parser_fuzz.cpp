@@ -7,21 +7,21 @@
 #include <cstdlib>
 #include <string>
 
-#include "server/protocol.hpp"
+#include "evaluator/server_protocol.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string line(reinterpret_cast<const char*>(data), size);
-  eros::server::Limits limits;
+  eros::evaluator::RequestLimits limits;
   limits.max_batch = 64;
-  const auto parsed = eros::server::parse_request(line, limits);
-  if (const auto* error = std::get_if<eros::server::ProtocolError>(&parsed)) {
+  const auto parsed = eros::evaluator::parse_request(line, limits);
+  if (const auto* error = std::get_if<eros::evaluator::ProtocolError>(&parsed)) {
     if (error->code.empty() || error->message.empty()) std::abort();
     // Messages quote the input; the response must still serialise (dump throws on invalid UTF-8).
-    (void)eros::server::error_response(*error).dump();
+    (void)eros::evaluator::error_response(*error).dump();
   } else {
-    const auto& request = std::get<eros::server::Request>(parsed);
+    const auto& request = std::get<eros::evaluator::Request>(parsed);
     if (!(request.id.is_string() || request.id.is_number_integer())) std::abort();
-    if (const auto* evaluate = std::get_if<eros::server::EvaluateRequest>(&request.body))
+    if (const auto* evaluate = std::get_if<eros::evaluator::EvaluateRequest>(&request.body))
       if (evaluate->genomes.empty() || evaluate->genomes.size() > limits.max_batch) std::abort();
   }
   return 0;

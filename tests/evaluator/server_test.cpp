@@ -12,11 +12,11 @@
 #include <catch2/catch.hpp>
 
 #include "evaluator/events.hpp"
-#include "server/line_reader.hpp"
-#include "server/server.hpp"
+#include "evaluator/line_reader.hpp"
+#include "evaluator/server.hpp"
 #include "tests/test_support.hpp"
 
-using eros::server::LineReader;
+using eros::evaluator::LineReader;
 using nlohmann::json;
 
 namespace {
@@ -24,8 +24,8 @@ namespace {
 const std::string kGenomeA = "[1.546,1.23,1.901,1.676,2.158,1.39,1.12]";
 const std::string kGenomeB = "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";
 
-eros::server::ServerSettings small_settings() {
-  eros::server::ServerSettings s;
+eros::evaluator::ServerSettings small_settings() {
+  eros::evaluator::ServerSettings s;
   s.threads = 2;
   s.episode.seconds = 0.5;
   return s;
@@ -34,7 +34,7 @@ eros::server::ServerSettings small_settings() {
 // A client on one end of a socket pair; the server serves the other end on its own thread.
 class Client {
  public:
-  explicit Client(eros::server::Server& server) {
+  explicit Client(eros::evaluator::Server& server) {
     int fds[2];
     REQUIRE(::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) == 0);
     fd_ = fds[0];
@@ -88,7 +88,7 @@ std::string evaluate(const json& id, const std::vector<std::string>& genomes, co
 }  // namespace
 
 TEST_CASE("server: results are the episode's own, one per genome, then batch_done") {
-  eros::server::Server server(eros::test::eros_model(), small_settings());
+  eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate("first", {kGenomeA, kGenomeB, kGenomeA}, R"({"seconds":0.4,"v_target":0.3})"));
   const auto lines = client.receive_until("batch_done", "first");
@@ -117,7 +117,7 @@ TEST_CASE("server: results are the episode's own, one per genome, then batch_don
 TEST_CASE("server: bad lines get errors and the good request on the same connection still runs") {
   auto settings = small_settings();
   settings.max_line_bytes = 1024;
-  eros::server::Server server(eros::test::eros_model(), settings);
+  eros::evaluator::Server server(eros::test::eros_model(), settings);
   Client client(server);
   client.send("this is not json");
   client.send(std::string(5000, 'x'));
@@ -151,7 +151,7 @@ TEST_CASE("server: bad lines get errors and the good request on the same connect
 }
 
 TEST_CASE("server: two clients at once each get only their own responses") {
-  eros::server::Server server(eros::test::eros_model(), small_settings());
+  eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client a(server), b(server);
   a.send(evaluate("a", {kGenomeA, kGenomeB, kGenomeA}));
   b.send(evaluate("b", {kGenomeB, kGenomeA}));
@@ -164,7 +164,7 @@ TEST_CASE("server: two clients at once each get only their own responses") {
 }
 
 TEST_CASE("server: a client that disconnects mid-batch is cancelled and hurts nobody") {
-  eros::server::Server server(eros::test::eros_model(), small_settings());
+  eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   std::vector<std::string> many(20, kGenomeA);
   {
     Client leaving(server);
@@ -182,7 +182,7 @@ TEST_CASE("server: a client that disconnects mid-batch is cancelled and hurts no
 }
 
 TEST_CASE("server: shutdown finishes in-flight batches, answers them, refuses new work") {
-  eros::server::Server server(eros::test::eros_model(), small_settings());
+  eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate(1, {kGenomeA, kGenomeB, kGenomeA, kGenomeB}));
   client.send(R"({"type":"shutdown","id":"bye"})");
@@ -206,7 +206,7 @@ TEST_CASE("server: shutdown finishes in-flight batches, answers them, refuses ne
 }
 
 TEST_CASE("server: shutdown with in_flight cancel skips what has not started") {
-  eros::server::Server server(eros::test::eros_model(), small_settings());
+  eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate(1, std::vector<std::string>(20, kGenomeA), R"({"seconds":1})"));
   client.receive();  // running
@@ -224,7 +224,7 @@ TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-fl
   std::atomic<bool> terminate{false};
   auto settings = small_settings();
   settings.terminate = &terminate;
-  eros::server::Server server(eros::test::eros_model(), settings);
+  eros::evaluator::Server server(eros::test::eros_model(), settings);
   Client client(server);
   client.send(evaluate("t", {kGenomeA, kGenomeB, kGenomeA}));
   client.receive();
@@ -238,7 +238,7 @@ TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-fl
 TEST_CASE("server: a client may queue only so many batches; the rest get queue_full") {
   auto settings = small_settings();
   settings.max_queued_batches = 2;
-  eros::server::Server server(eros::test::eros_model(), settings);
+  eros::evaluator::Server server(eros::test::eros_model(), settings);
   Client client(server);
   for (int i = 0; i < 6; ++i) client.send(evaluate(i, {kGenomeA}, R"({"seconds":0.3})"));
   int full = 0, done = 0;
@@ -257,7 +257,7 @@ TEST_CASE("server: a client may queue only so many batches; the rest get queue_f
 TEST_CASE("server: a client that stops reading is dropped after the write timeout; others go on") {
   auto settings = small_settings();
   settings.write_stall_timeout_s = 0.5;
-  eros::server::Server server(eros::test::eros_model(), settings);
+  eros::evaluator::Server server(eros::test::eros_model(), settings);
   std::vector<std::string> many(400, kGenomeA);
   int fds[2];
   REQUIRE(::socketpair(AF_UNIX, SOCK_STREAM, 0, fds) == 0);

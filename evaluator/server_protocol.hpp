@@ -13,11 +13,11 @@
 
 #include <nlohmann/json.hpp>
 
-namespace eros::server {
+namespace eros::evaluator {
 
 constexpr int kProtocolSchema = 1;
 
-struct Limits {
+struct RequestLimits {
   std::size_t max_batch = 1024;       ///< genomes per evaluate request
   double gene_min = 1.0, gene_max = 2.5;
   double max_seconds = 600;           ///< longest episode a request may ask for
@@ -53,10 +53,10 @@ struct ProtocolError {
 };
 
 /// Parses one request line. Never throws.
-std::variant<Request, ProtocolError> parse_request(const std::string& line, const Limits& limits);
+std::variant<Request, ProtocolError> parse_request(const std::string& line, const RequestLimits& limits);
 
 /// Response builders: every response is one JSON object with `type`, `id` and `schema`.
 nlohmann::json error_response(const ProtocolError& error);
-nlohmann::json response(const std::string& type, const nlohmann::json& id);
+nlohmann::json server_response(const std::string& type, const nlohmann::json& id);
 
-}  // namespace eros::server
+}  // namespace eros::evaluator
