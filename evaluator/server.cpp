@@ -73,7 +73,7 @@ std::string validate(const ServerSettings& s) {
   if (s.max_line_bytes < 64 || s.max_line_bytes > (std::size_t{1} << 30)) return "max_line_bytes must be in [64, 2^30]";
   if (s.max_queued_batches < 1 || s.max_queued_batches > 100000) return "max_queued_batches must be in [1, 100000]";
   if (!(s.write_stall_timeout_s > 0)) return "write_stall_timeout_s must be positive";
-  return evaluator::validate(s.episode);
+  return validate(s.episode);
 }
 
 namespace {
@@ -124,8 +124,8 @@ nlohmann::json Server::status(const nlohmann::json& id) const {
   return out;
 }
 
-evaluator::EpisodeSettings Server::episode_for(const EvaluateOverrides& o) const {
-  evaluator::EpisodeSettings s = settings_.episode;
+EpisodeSettings Server::episode_for(const EvaluateOverrides& o) const {
+  EpisodeSettings s = settings_.episode;
   if (o.seconds) s.seconds = *o.seconds;
   if (o.sls) s.sls.enabled = *o.sls;
   if (o.seed) s.sls.seed = s.disturbance.seed = static_cast<int>(*o.seed);
@@ -140,14 +140,14 @@ evaluator::EpisodeSettings Server::episode_for(const EvaluateOverrides& o) const
 
 void Server::run_batch(Session& session, const nlohmann::json& id, const EvaluateRequest& request) {
   const auto start = std::chrono::steady_clock::now();
-  const evaluator::EpisodeSettings episode = episode_for(request.overrides);
-  std::vector<evaluator::EvaluationJob> jobs;
+  const EpisodeSettings episode = episode_for(request.overrides);
+  std::vector<EvaluationJob> jobs;
   for (const auto& genome : request.genomes)
     jobs.push_back({{genome.begin(), genome.end()}, &episode, static_cast<std::uint64_t>(request.overrides.seed.value_or(0))});
   std::size_t completed = 0, cancelled = 0;
   pool_.evaluate(
       jobs,
-      [&](std::size_t index, const evaluator::EvaluationOutcome& outcome) {
+      [&](std::size_t index, const EvaluationOutcome& outcome) {
         if (outcome.cancelled) {
           ++cancelled;
           return;
@@ -155,7 +155,7 @@ void Server::run_batch(Session& session, const nlohmann::json& id, const Evaluat
         ++completed;
         nlohmann::json line = server_response("result", id);
         line["index"] = index;
-        line.update(evaluator::result_fields(outcome.result));
+        line.update(result_fields(outcome.result));
         line["wall_ms"] = outcome.wall_ms;
         write(session, line);
       },
@@ -216,39 +216,11 @@ void Server::serve(int in_fd, int out_fd) {
       continue;
     }
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank lines are no requests
-    auto parsed = parse_request(line, settings_.limits);
-    if (auto* error = std::get_if<ProtocolError>(&parsed)) {
-      write(session, error_response(*error));
-      continue;
+    try {
+      handle(session, line);
+    } catch (const std::exception& e) {  // out of memory, say: this request fails, the server goes on
+      write(session, error_response({nullptr, "internal", std::string("the request failed: ") + e.what()}));
     }
-    Request& request = std::get<Request>(parsed);
-    if (std::holds_alternative<StatusRequest>(request.body)) {
-      write(session, status(request.id));
-      continue;
-    }
-    if (const auto* shutdown = std::get_if<ShutdownRequest>(&request.body)) {
-      shut_down(shutdown->cancel_in_flight);
-      session.shutdown_ids.push_back(request.id);
-      continue;
-    }
-    std::unique_lock<std::mutex> server_lock(mutex_);  // checked and counted together: no batch slips past a shutdown
-    if (shutting_down()) {
-      server_lock.unlock();
-      write(session, error_response({request.id, "shutting_down", "the server is shutting down and takes no new batches"}));
-      continue;
-    }
-    std::unique_lock<std::mutex> queue_lock(session.queue_mutex);
-    if (session.queue.size() >= settings_.max_queued_batches) {
-      queue_lock.unlock();
-      server_lock.unlock();
-      write(session, error_response({request.id, "queue_full",
-                                     "this client already has " + std::to_string(settings_.max_queued_batches) +
-                                         " batches waiting (eros serve --max-queued-batches); wait for a batch_done"}));
-      continue;
-    }
-    ++batches_in_flight_;
-    session.queue.emplace_back(request.id, std::move(std::get<EvaluateRequest>(request.body)));
-    session.queue_changed.notify_all();
   }
   {
     std::lock_guard<std::mutex> lock(session.queue_mutex);
@@ -264,6 +236,42 @@ void Server::serve(int in_fd, int out_fd) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   sessions_.erase(&session);
+}
+
+void Server::handle(Session& session, const std::string& line) {
+  auto parsed = parse_request(line, settings_.limits);
+  if (auto* error = std::get_if<ProtocolError>(&parsed)) {
+    write(session, error_response(*error));
+    return;
+  }
+  Request& request = std::get<Request>(parsed);
+  if (std::holds_alternative<StatusRequest>(request.body)) {
+    write(session, status(request.id));
+    return;
+  }
+  if (const auto* shutdown = std::get_if<ShutdownRequest>(&request.body)) {
+    shut_down(shutdown->cancel_in_flight);
+    session.shutdown_ids.push_back(request.id);
+    return;
+  }
+  std::unique_lock<std::mutex> server_lock(mutex_);  // checked and counted together: no batch slips past a shutdown
+  if (shutting_down()) {
+    server_lock.unlock();
+    write(session, error_response({request.id, "shutting_down", "the server is shutting down and takes no new batches"}));
+    return;
+  }
+  std::unique_lock<std::mutex> queue_lock(session.queue_mutex);
+  if (session.queue.size() >= settings_.max_queued_batches) {
+    queue_lock.unlock();
+    server_lock.unlock();
+    write(session, error_response({request.id, "queue_full",
+                                   "this client already has " + std::to_string(settings_.max_queued_batches) +
+                                       " batches waiting (eros serve --max-queued-batches); wait for a batch_done"}));
+    return;
+  }
+  ++batches_in_flight_;
+  session.queue.emplace_back(request.id, std::move(std::get<EvaluateRequest>(request.body)));
+  session.queue_changed.notify_all();
 }
 
 }  // namespace eros::evaluator

@@ -24,7 +24,7 @@ struct ServerSettings {
   std::size_t max_line_bytes = 1 << 20;     ///< a longer request line is refused
   std::size_t max_queued_batches = 64;      ///< per client, accepted and not yet started
   double write_stall_timeout_s = 60;        ///< a client that takes no output for this long is dropped
-  evaluator::EpisodeSettings episode;       ///< what a request does not override
+  EpisodeSettings episode;       ///< what a request does not override
   bool cancel_on_terminate = false;         ///< SIGTERM cancels in-flight batches (else finishes them)
   const std::atomic<bool>* terminate = nullptr;  ///< set asynchronously (a signal): shut down
 };
@@ -57,12 +57,13 @@ class Server {
   struct Session;
   void run_batches(Session& session);
   void run_batch(Session& session, const nlohmann::json& id, const EvaluateRequest& request);
-  evaluator::EpisodeSettings episode_for(const EvaluateOverrides& overrides) const;
+  EpisodeSettings episode_for(const EvaluateOverrides& overrides) const;
   bool write(Session& session, const nlohmann::json& message);
+  void handle(Session& session, const std::string& line);  ///< one request line
 
   const robot_model::RobotModel& model_;
   ServerSettings settings_;
-  evaluator::EvaluationPool pool_;
+  EvaluationPool pool_;
   const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::atomic<bool> shutting_down_{false};
   std::atomic<bool> terminate_applied_{false};

@@ -28,9 +28,9 @@ std::vector<std::vector<double>> genomes(int n) {
   return out;
 }
 
-double in_process(evaluator::EvaluationPool& pool, const std::vector<std::vector<double>>& batch,
-                  const evaluator::EpisodeSettings& episode) {
-  std::vector<evaluator::EvaluationJob> jobs;
+double in_process(EvaluationPool& pool, const std::vector<std::vector<double>>& batch,
+                  const EpisodeSettings& episode) {
+  std::vector<EvaluationJob> jobs;
   for (const auto& g : batch) jobs.push_back({g, &episode, 0});
   const auto start = std::chrono::steady_clock::now();
   pool.evaluate(jobs);
@@ -86,7 +86,7 @@ ServerThroughput measure_server_throughput(const robot_model::RobotModel& model,
   server_settings.threads = s.threads;
   server_settings.episode.seconds = s.episode_seconds;
   Server server(model, server_settings);
-  evaluator::EvaluationPool pool(model, s.threads);
+  EvaluationPool pool(model, s.threads);
   const auto batch = genomes(s.evaluations);
   std::vector<double> direct, served, ratio;
   for (int r = 0; r < s.repeats; ++r) {
@@ -106,9 +106,9 @@ ServerThroughput measure_server_throughput(const robot_model::RobotModel& model,
   ServerThroughput out;
   out.threads = pool.threads();
   out.evaluations = s.evaluations;
-  out.in_process_eval_per_s = evaluator::stat_of(direct);
-  out.server_eval_per_s = evaluator::stat_of(served);
-  out.ratio = evaluator::stat_of(ratio);
+  out.in_process_eval_per_s = stat_of(direct);
+  out.server_eval_per_s = stat_of(served);
+  out.ratio = stat_of(ratio);
   return out;
 }
 

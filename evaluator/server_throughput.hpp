@@ -17,9 +17,9 @@ struct ServerThroughputSettings {
 
 struct ServerThroughput {
   int threads = 0, evaluations = 0;
-  evaluator::Stat in_process_eval_per_s;
-  evaluator::Stat server_eval_per_s;
-  evaluator::Stat ratio;  ///< server / in process, per repeat
+  Stat in_process_eval_per_s;
+  Stat server_eval_per_s;
+  Stat ratio;  ///< server / in process, per repeat
 };
 
 ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& settings);
