@@ -77,7 +77,10 @@ void StabilityLearner::normalise(const robot_model::SensorReadings& seen) {
     for (int corner = 0; corner < 4; ++corner)
       s_[kSp1 + 4 * foot + corner] = (seen.sole_force_n[4 * foot + corner] - mean) / settings_.sole_scale_n;
   }
-  for (double& v : s_) v = std::clamp(v, -settings_.input_clip, settings_.input_clip);
+  for (int c = 0; c < kFeedbackChannels; ++c) {
+    s_[c] = std::clamp(s_[c], -settings_.input_clip, settings_.input_clip);
+    feedback_rad_[c] = channel_gain_[c] * s_[c];
+  }
 }
 
 void StabilityLearner::observe(const robot_model::SensorReadings& seen) {
@@ -101,10 +104,7 @@ void StabilityLearner::observe(const robot_model::SensorReadings& seen) {
 }
 
 double StabilityLearner::correction(int joint_n) const {
-  double sum = 0;  // Eq. (11)
-  for (int c = 0; c < kFeedbackChannels; ++c)
-    if (const int alpha = robot_model::table1_alpha(c, joint_n)) sum += channel_gain_[c] * s_[c] * q_[c] * alpha;
-  return sum;
+  return robot_model::eq11_correction(feedback_rad_, q_, joint_n);
 }
 
 }  // namespace eros::evaluator

@@ -71,10 +71,11 @@ class StabilityLearner {
   rnn::ElmanNetwork network_;
   Channels channel_gain_{};  ///< gain of each channel's kind
   Channels s_{}, q_{};
+  Channels feedback_rad_{};  ///< gain_c · ŝ_c: the sensor factor of Eq. (11), once per tick
   Eigen::Vector3d filtered_rate_ = Eigen::Vector3d::Zero();
-  double filter_alpha_ = 1;
   Eigen::VectorXd input_, desired_;
   int ticks_per_period_;
+  double filter_alpha_;  ///< of the gyro low-pass, per tick
   int ticks_to_next_ = 0;
   bool acted_ = false;
   double error_ = 0, error_sum_ = 0;

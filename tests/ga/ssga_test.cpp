@@ -14,6 +14,14 @@ double sphere(const std::vector<double>& g) {
   for (double x : g) s += (x - 1.7) * (x - 1.7);
   return s;
 }
+
+// The initial population, evaluated on the sphere.
+void start_on_sphere(SteadyStateGa& ga) {
+  const auto initial = ga.initial_genomes();
+  std::vector<double> fitness;
+  for (const auto& g : initial) fitness.push_back(sphere(g));
+  ga.set_initial(initial, fitness);
+}
 }  // namespace
 
 TEST_CASE("the random stream is reproducible and restorable from its state") {
@@ -86,10 +94,7 @@ TEST_CASE("the SSGA minimises a simple function") {
   GaSettings s;
   s.generations = 600;
   SteadyStateGa ga(s, 11);
-  const auto initial = ga.initial_genomes();
-  std::vector<double> fitness;
-  for (const auto& g : initial) fitness.push_back(sphere(g));
-  ga.set_initial(initial, fitness);
+  start_on_sphere(ga);
   const double start = ga.best().fitness;
   while (!ga.finished()) {
     const auto children = ga.make_offspring();
@@ -103,10 +108,7 @@ TEST_CASE("the GA state survives a JSON round trip and continues identically") {
   GaSettings s;
   s.offspring = 3;
   SteadyStateGa a(s, 5);
-  const auto initial = a.initial_genomes();
-  std::vector<double> fitness;
-  for (const auto& g : initial) fitness.push_back(sphere(g));
-  a.set_initial(initial, fitness);
+  start_on_sphere(a);
   SteadyStateGa b = SteadyStateGa::from_json(nlohmann::json::parse(a.to_json().dump()));
   for (int i = 0; i < 20; ++i) {
     const auto ca = a.make_offspring(), cb = b.make_offspring();
