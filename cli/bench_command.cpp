@@ -5,9 +5,9 @@
 #include <thread>
 
 #include "cli/common.hpp"
-#include "evaluator/benchmark.hpp"
-#include "evaluator/events.hpp"
-#include "evaluator/server_throughput.hpp"
+#include "evaluator/bench/benchmark.hpp"
+#include "evaluator/evolution/events.hpp"
+#include "evaluator/bench/server_throughput.hpp"
 
 namespace eros::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <iterator>
 
-#include "evaluator/settings_json.hpp"
+#include "evaluator/episode/settings_json.hpp"
 
 namespace eros::cli {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/world.hpp"
-#include "evaluator/episode.hpp"
+#include "evaluator/episode/episode.hpp"
 #include "robot_model/robot.hpp"
 #include "robot_model/robot_model.hpp"
 

@@ -8,7 +8,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "evaluator/evolution.hpp"
+#include "evaluator/evolution/evolution.hpp"
 
 namespace eros::cli {
 namespace {

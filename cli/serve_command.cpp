@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "cli/common.hpp"
-#include "evaluator/server_transport.hpp"
+#include "evaluator/server/transport.hpp"
 
 namespace eros::cli {
 namespace {
@@ -68,11 +68,10 @@ int serve_command(int argc, char** argv) {
   }
   const robot_model::RobotModel model = load_model(args);
 
-  settings.terminate = &terminate_requested;
   std::signal(SIGTERM, request_terminate);
   std::signal(SIGINT, request_terminate);
   std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
-  evaluator::Server server(model, settings);
+  evaluator::Server server(model, settings, &terminate_requested);
   if (port < 0) {
     evaluator::serve_stdio(server);
   } else {

@@ -1,7 +1,7 @@
 #include <chrono>
 
 #include "cli/common.hpp"
-#include "evaluator/stand.hpp"
+#include "evaluator/episode/stand.hpp"
 
 namespace eros::cli {
 

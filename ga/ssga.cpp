@@ -15,9 +15,6 @@ double rank_value(double fitness) { return std::isfinite(fitness) ? fitness : 1e
 std::string validate(const GaSettings& s) {
   if (s.population < 2 || s.population > 100000) return "population must be in [2, 100000], got " + std::to_string(s.population);
   if (s.generations < 0 || s.generations > 10000000) return "generations must be in [0, 1e7], got " + std::to_string(s.generations);
-  if (s.genes < 1 || s.genes > 1000) return "genes must be in [1, 1000]";
-  if (!(std::isfinite(s.gene_min) && std::isfinite(s.gene_max) && s.gene_min < s.gene_max))
-    return "gene range must satisfy h_min < h_max";
   if (s.offspring < 1 || s.offspring > 10000) return "offspring must be in [1, 10000], got " + std::to_string(s.offspring);
   if (!(s.blx_alpha >= 0 && s.blx_alpha <= 10)) return "blx_alpha must be in [0, 10]";
   if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1)) return "mutation_rate must be in [0, 1]";
@@ -27,8 +24,7 @@ std::string validate(const GaSettings& s) {
 
 nlohmann::json to_json(const GaSettings& s) {
   return {{"population", s.population},       {"generations", s.generations},
-          {"genes", s.genes},                 {"gene_min", s.gene_min},
-          {"gene_max", s.gene_max},           {"offspring", s.offspring},
+          {"offspring", s.offspring},
           {"blx_alpha", s.blx_alpha},         {"mutation_rate", s.mutation_rate},
           {"mutation_sigma_fraction", s.mutation_sigma_fraction}};
 }
@@ -47,9 +43,6 @@ GaSettings ga_settings_from_json(const nlohmann::json& j) {
     };
     if (key == "population") s.population = integer();
     else if (key == "generations") s.generations = integer();
-    else if (key == "genes") s.genes = integer();
-    else if (key == "gene_min") s.gene_min = number();
-    else if (key == "gene_max") s.gene_max = number();
     else if (key == "offspring") s.offspring = integer();
     else if (key == "blx_alpha") s.blx_alpha = number();
     else if (key == "mutation_rate") s.mutation_rate = number();
@@ -59,9 +52,19 @@ GaSettings ga_settings_from_json(const nlohmann::json& j) {
   return s;
 }
 
-SteadyStateGa::SteadyStateGa(const GaSettings& settings, std::uint64_t seed)
-    : settings_(settings), seed_(seed), random_(seed) {
+std::string validate(const Bounds& b) {
+  if (b.lower.empty() || b.lower.size() > 1000) return "a genome must have 1 to 1000 genes";
+  if (b.upper.size() != b.lower.size()) return "the bounds must give a lower and an upper value for every gene";
+  for (std::size_t i = 0; i < b.lower.size(); ++i)
+    if (!(std::isfinite(b.lower[i]) && std::isfinite(b.upper[i]) && b.lower[i] < b.upper[i]))
+      return "gene " + std::to_string(i + 1) + " must have finite bounds with lower < upper";
+  return {};
+}
+
+SteadyStateGa::SteadyStateGa(const GaSettings& settings, const Bounds& bounds, std::uint64_t seed)
+    : settings_(settings), bounds_(bounds), seed_(seed), random_(seed) {
   if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("ga settings: " + why);
+  if (const std::string why = validate(bounds); !why.empty()) throw std::invalid_argument("ga bounds: " + why);
 }
 
 const Individual& SteadyStateGa::best() const {
@@ -72,9 +75,9 @@ const Individual& SteadyStateGa::best() const {
 }
 
 std::vector<std::vector<double>> SteadyStateGa::initial_genomes() {
-  std::vector<std::vector<double>> genomes(settings_.population, std::vector<double>(settings_.genes));
+  std::vector<std::vector<double>> genomes(settings_.population, std::vector<double>(bounds_.dimension()));
   for (auto& g : genomes)
-    for (double& gene : g) gene = random_.uniform(settings_.gene_min, settings_.gene_max);
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = random_.uniform(bounds_.lower[i], bounds_.upper[i]);
   return genomes;
 }
 
@@ -95,20 +98,20 @@ int SteadyStateGa::tournament() {
 
 std::vector<std::vector<double>> SteadyStateGa::make_offspring() {
   if (population_.empty()) throw std::logic_error("make_offspring(): no population yet");
-  const double range = settings_.gene_max - settings_.gene_min;
   std::vector<std::vector<double>> children;
   for (int k = 0; k < settings_.offspring; ++k) {
     const std::vector<double>& mother = population_[tournament()].genome;
     const std::vector<double>& father = population_[tournament()].genome;
-    std::vector<double> child(settings_.genes);
-    for (int i = 0; i < settings_.genes; ++i) {
+    std::vector<double> child(bounds_.dimension());
+    for (std::size_t i = 0; i < child.size(); ++i) {
+      const double range = bounds_.upper[i] - bounds_.lower[i];
       // BLX-α crossover.
       const double lo = std::min(mother[i], father[i]), hi = std::max(mother[i], father[i]);
       const double spread = settings_.blx_alpha * (hi - lo);
       double gene = random_.uniform(lo - spread, hi + spread);
       // Gaussian mutation.
       if (random_.uniform() < settings_.mutation_rate) gene += settings_.mutation_sigma_fraction * range * random_.normal();
-      child[i] = std::clamp(gene, settings_.gene_min, settings_.gene_max);
+      child[i] = std::clamp(gene, bounds_.lower[i], bounds_.upper[i]);
     }
     children.push_back(std::move(child));
   }
@@ -138,6 +141,8 @@ nlohmann::json SteadyStateGa::to_json() const {
   const Random::State& s = random_.state();
   // The stream state as decimal strings: JSON numbers do not hold 64-bit words exactly everywhere.
   return {{"settings", ga::to_json(settings_)},
+          {"lower", bounds_.lower},
+          {"upper", bounds_.upper},
           {"seed", std::to_string(seed_)},
           {"random_state", {std::to_string(s[0]), std::to_string(s[1]), std::to_string(s[2]), std::to_string(s[3])}},
           {"generation", generation_},
@@ -147,7 +152,9 @@ nlohmann::json SteadyStateGa::to_json() const {
 
 SteadyStateGa SteadyStateGa::from_json(const nlohmann::json& j) {
   try {
-    SteadyStateGa ga(ga_settings_from_json(j.at("settings")), std::stoull(j.at("seed").get<std::string>()));
+    SteadyStateGa ga(ga_settings_from_json(j.at("settings")),
+                     {j.at("lower").get<std::vector<double>>(), j.at("upper").get<std::vector<double>>()},
+                     std::stoull(j.at("seed").get<std::string>()));
     Random::State s;
     for (int k = 0; k < 4; ++k) s[k] = std::stoull(j.at("random_state").at(k).get<std::string>());
     ga.random_ = Random::from_state(s);

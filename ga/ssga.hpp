@@ -6,9 +6,10 @@
 //   parent selection: binary tournament (two distinct random individuals, the fitter wins);
 //   crossover: BLX-α (Eshelman & Schaffer 1993), α = 0.5, each gene uniform in the
 //     parents' interval widened by α times its length on both sides;
-//   mutation: per gene with probability 1/7, add N(0, σ²), σ = 0.1 (h_max − h_min);
-//   genes are clamped to [h_min, h_max].
-// The GA knows genomes and fitness values (lower is better), not physics.
+//   mutation: per gene with probability 1/7, add N(0, σ²), σ = 0.1 (upper − lower) of that gene;
+//   genes are clamped to their bounds.
+// The GA knows genomes as plain vectors within bounds and fitness values (lower is better),
+// not physics: what a genome means, and its bounds, come from the problem that uses it.
 
 #include <string>
 #include <vector>
@@ -22,9 +23,6 @@ namespace eros::ga {
 struct GaSettings {
   int population = 16;          ///< Table 4
   int generations = 500;        ///< Table 4
-  int genes = 7;                ///< S1..S7
-  double gene_min = 1.0;        ///< h_min (READING.md §5)
-  double gene_max = 2.5;        ///< h_max
   int offspring = 1;            ///< λ per generation; 1 is the paper's SSGA
   double blx_alpha = 0.5;
   double mutation_rate = 1.0 / 7;        ///< per gene
@@ -35,6 +33,13 @@ std::string validate(const GaSettings& settings);
 nlohmann::json to_json(const GaSettings& settings);
 GaSettings ga_settings_from_json(const nlohmann::json& j);  ///< throws std::invalid_argument naming a bad field
 
+/// The box a genome lives in: one [lower, upper] per gene.
+struct Bounds {
+  std::vector<double> lower, upper;
+  std::size_t dimension() const { return lower.size(); }
+};
+std::string validate(const Bounds& bounds);
+
 struct Individual {
   std::vector<double> genome;
   double fitness = 0;
@@ -43,9 +48,10 @@ struct Individual {
 
 class SteadyStateGa {
  public:
-  SteadyStateGa(const GaSettings& settings, std::uint64_t seed);
+  SteadyStateGa(const GaSettings& settings, const Bounds& bounds, std::uint64_t seed);
 
   const GaSettings& settings() const { return settings_; }
+  const Bounds& bounds() const { return bounds_; }
   std::uint64_t seed() const { return seed_; }
   int generation() const { return generation_; }      ///< 0 until the initial population is in
   long long evaluations() const { return evaluations_; }
@@ -54,7 +60,7 @@ class SteadyStateGa {
   bool initialised() const { return !population_.empty(); }
   bool finished() const { return initialised() && generation_ >= settings_.generations; }
 
-  /// The random initial population, uniform in [h_min, h_max]^genes.
+  /// The random initial population, uniform within the bounds.
   std::vector<std::vector<double>> initial_genomes();
   void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness);
 
@@ -63,13 +69,14 @@ class SteadyStateGa {
   /// Inserts them in offspring order; counts one generation. Returns how many replaced.
   int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness);
 
-  /// The whole state (settings, population, generation, stream), for checkpoints.
+  /// The whole state (settings, bounds, population, generation, stream), for checkpoints.
   nlohmann::json to_json() const;
   static SteadyStateGa from_json(const nlohmann::json& state);
 
  private:
   int tournament();
   GaSettings settings_;
+  Bounds bounds_;
   std::uint64_t seed_;
   Random random_;
   std::vector<Individual> population_;

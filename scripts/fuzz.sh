@@ -5,6 +5,7 @@
 #   scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+eros_usage "$0" "$@"
 seconds="${1:-60}"
 eros_install_packages
 eros_install_packages clang libclang-rt-14-dev
@@ -14,5 +15,5 @@ cmake --build "$dir" --target fuzz_request_parser -j "$(nproc)"
 rm -rf "$dir/corpus"
 cp -r "$EROS_ROOT/tests/fuzz/corpus" "$dir/corpus"
 cd "$dir"
-./evaluator/fuzz_request_parser -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+./evaluator/server/fuzz_request_parser -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
   -dict="$EROS_ROOT/tests/fuzz/request.dict" -print_final_stats=1 corpus

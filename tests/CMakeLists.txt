@@ -3,24 +3,27 @@ add_executable(eros_tests
   robot_model/robot_model_test.cpp
   robot_model/joint_map_test.cpp
   robot_model/robot_test.cpp
-  robot_model/runge_kutta_gill_test.cpp
-  robot_model/matsuoka_network_test.cpp
-  robot_model/sensor_feedback_test.cpp
-  evaluator/stand_test.cpp
-  evaluator/benchmark_test.cpp
-  evaluator/fitness_test.cpp
-  evaluator/episode_test.cpp
-  evaluator/pool_test.cpp
-  evaluator/stability_learning_test.cpp
-  evaluator/disturbance_test.cpp
-  evaluator/evolution_test.cpp
-  ga/ssga_test.cpp
+  robot_model/cpg/runge_kutta_gill_test.cpp
+  robot_model/cpg/matsuoka_network_test.cpp
+  robot_model/cpg/sensor_feedback_test.cpp
   rnn/elman_test.cpp
-  evaluator/server_protocol_test.cpp
-  evaluator/server_test.cpp
+  ga/ssga_test.cpp
+  evaluator/episode/problem_test.cpp
+  evaluator/episode/fitness_test.cpp
+  evaluator/episode/stand_test.cpp
+  evaluator/episode/episode_test.cpp
+  evaluator/episode/stability_learning_test.cpp
+  evaluator/episode/disturbance_test.cpp
+  evaluator/episode/settings_json_test.cpp
+  evaluator/pool/pool_test.cpp
+  evaluator/evolution/evolution_test.cpp
+  evaluator/server/protocol_test.cpp
+  evaluator/server/server_test.cpp
+  evaluator/bench/benchmark_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(eros_tests PRIVATE eros_evaluator eros_rnn Catch2::Catch2WithMain nlohmann_json::nlohmann_json)
+target_link_libraries(eros_tests PRIVATE eros_episode eros_pool eros_evolution eros_server eros_bench Catch2::Catch2WithMain
+                                         nlohmann_json::nlohmann_json)
 target_compile_definitions(eros_tests PRIVATE
   EROS_BINARY="$<TARGET_FILE:eros>"
   EROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

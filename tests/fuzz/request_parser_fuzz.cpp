@@ -7,13 +7,14 @@
 #include <cstdlib>
 #include <string>
 
-#include "evaluator/server_protocol.hpp"
+#include "evaluator/server/protocol.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string line(reinterpret_cast<const char*>(data), size);
   eros::evaluator::RequestLimits limits;
   limits.max_batch = 64;
-  const auto parsed = eros::evaluator::parse_request(line, limits);
+  static const eros::evaluator::WalkingProblem problem;  // immutable, built once
+  const auto parsed = eros::evaluator::parse_request(line, limits, problem);
   if (const auto* error = std::get_if<eros::evaluator::ProtocolError>(&parsed)) {
     if (error->code.empty() || error->message.empty()) std::abort();
     // Messages quote the input; the response must still serialise (dump throws on invalid UTF-8).

@@ -9,6 +9,9 @@
 using namespace eros::ga;
 
 namespace {
+// S1..S7 in [h_min, h_max] = [1, 2.5], as the walking problem gives them.
+const Bounds kBounds{std::vector<double>(7, 1.0), std::vector<double>(7, 2.5)};
+
 double sphere(const std::vector<double>& g) {
   double s = 0;
   for (double x : g) s += (x - 1.7) * (x - 1.7);
@@ -56,7 +59,7 @@ TEST_CASE("uniform and normal draws have the right range and moments") {
 
 TEST_CASE("offspring stay in [h_min, h_max] and the initial population is uniform in it") {
   GaSettings s;
-  SteadyStateGa ga(s, 3);
+  SteadyStateGa ga(s, kBounds, 3);
   const auto initial = ga.initial_genomes();
   REQUIRE(initial.size() == 16);
   std::vector<double> fitness;
@@ -79,8 +82,7 @@ TEST_CASE("offspring stay in [h_min, h_max] and the initial population is unifor
 TEST_CASE("an offspring replaces the worst only when it is better") {
   GaSettings s;
   s.population = 3;
-  s.genes = 1;
-  SteadyStateGa ga(s, 1);
+  SteadyStateGa ga(s, {{1.0}, {2.5}}, 1);
   ga.set_initial({{1.0}, {2.0}, {1.5}}, {0.1, 0.9, 0.5});
   CHECK(ga.insert({{2.2}}, {0.95}) == 0);  // worse than the worst (0.9): dropped
   CHECK(ga.insert({{2.1}}, {0.3}) == 1);   // better: replaces the 0.9
@@ -93,7 +95,7 @@ TEST_CASE("an offspring replaces the worst only when it is better") {
 TEST_CASE("the SSGA minimises a simple function") {
   GaSettings s;
   s.generations = 600;
-  SteadyStateGa ga(s, 11);
+  SteadyStateGa ga(s, kBounds, 11);
   start_on_sphere(ga);
   const double start = ga.best().fitness;
   while (!ga.finished()) {
@@ -107,7 +109,7 @@ TEST_CASE("the SSGA minimises a simple function") {
 TEST_CASE("the GA state survives a JSON round trip and continues identically") {
   GaSettings s;
   s.offspring = 3;
-  SteadyStateGa a(s, 5);
+  SteadyStateGa a(s, kBounds, 5);
   start_on_sphere(a);
   SteadyStateGa b = SteadyStateGa::from_json(nlohmann::json::parse(a.to_json().dump()));
   for (int i = 0; i < 20; ++i) {

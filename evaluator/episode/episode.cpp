@@ -1,0 +1,154 @@
+#include "evaluator/episode/episode.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace eros::evaluator {
+namespace {
+
+const EpisodeSettings& checked(const EpisodeSettings& settings) {
+  if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("episode settings: " + why);
+  return settings;
+}
+
+robot_model::Placement initial_placement(const EpisodeModel& model) {
+  robot_model::Placement placement;
+  placement.joint_angles_rad = model.controller().initial_posture();
+  return placement;
+}
+
+}  // namespace
+
+std::string validate(const EpisodeSettings& s) {
+  if (!(std::isfinite(s.seconds) && s.seconds > 0 && s.seconds <= 3600))
+    return "seconds must be in (0, 3600], got " + std::to_string(s.seconds);
+  if (std::string why = engine::validate(s.world); !why.empty()) return why;
+  if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
+  if (std::string why = cpg::validate(s.walking); !why.empty()) return why;
+  if (std::string why = validate(s.fitness); !why.empty()) return why;
+  if (std::string why = validate(s.fall); !why.empty()) return why;
+  if (std::string why = validate(s.genes); !why.empty()) return why;
+  if (s.physics_steps_per_control_tick < 1 || s.physics_steps_per_control_tick > 1000)
+    return "physics_steps_per_control_tick must be in [1, 1000]";
+  if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
+  if (std::string why = validate(s.sls); !why.empty()) return why;
+  if (std::string why = validate(s.disturbance); !why.empty()) return why;
+  return {};
+}
+
+EpisodeModel::EpisodeModel(const robot_model::RobotModel& robot, const EpisodeSettings& settings)
+    : robot_(robot),
+      settings_(checked(settings)),
+      problem_(settings_.genes),
+      network_(cpg::MatsuokaNetwork::eros(settings_.walking.oscillator)),
+      controller_(robot, settings_.walking),
+      pushes_(push_schedule(settings_.disturbance, settings_.seconds)),
+      tick_s_(settings_.world.time_step_s * settings_.physics_steps_per_control_tick),
+      ticks_(std::llround(settings_.seconds / tick_s_)) {}
+
+EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
+    : genome(genome),
+      world(model.settings().world),
+      robot(world, model.robot(), model.settings().servos, initial_placement(model)),
+      cpg(model.network(), model.problem().synapse_weights(genome)),
+      noise(model.settings().disturbance),
+      ticks(model.ticks()),
+      sensors(robot.read_sensors()),
+      seen(sensors),
+      start_position_m(sensors.torso_position_m),
+      previous_yaw_rad(sensors.torso_yaw_rad),
+      fitness(model.settings().fitness, model.settings().seconds, model.settings().fall.max_tilt_rad) {
+  if (model.settings().sls.enabled) sls.emplace(model.settings().sls, model.tick_s());
+}
+
+void step_control(const EpisodeModel& model, EpisodeData& d) {
+  const double tick_s = model.tick_s();
+  d.time_s = static_cast<double>(d.tick) * tick_s;
+  d.cpg.step(tick_s);
+  // The controller and the SLS read `seen` (with noise, if any); the metrics use `sensors`.
+  if (d.noise.active()) {
+    d.seen = d.sensors;
+    d.noise.apply(d.seen);
+  }
+  const robot_model::SensorReadings& read = d.noise.active() ? d.seen : d.sensors;
+  const cpg::WalkingController& controller = model.controller();
+  controller.targets(d.time_s, tick_s, d.cpg, read, d.controller, d.targets_rad);
+  if (d.sls) {
+    d.sls->observe(read);
+    const double ramp = controller.ramp(d.time_s);  // feedback grows with the gait, as the fixed feedback does
+    for (int n = 1; n <= cpg::kCpgJoints; ++n) d.targets_rad[controller.joint_of(n)] += ramp * d.sls->correction(n);
+  }
+  d.robot.set_joint_targets(d.targets_rad);
+  d.push_force_n = push_force_at(model.pushes(), d.time_s);
+  d.robot.set_torso_external_force(d.push_force_n);
+}
+
+void step_physics(const EpisodeModel& model, EpisodeData& d) {
+  const EpisodeSettings& settings = model.settings();
+  d.robot.step(model.physics_steps_per_tick());
+  d.robot.read_sensors(d.sensors);
+  ++d.tick;
+  d.sim_seconds = d.world.time_s();
+  const robot_model::SensorReadings& s = d.sensors;
+  if (!s.torso_position_m.allFinite() || !(s.torso_velocity_mps.norm() < settings.runaway_speed_mps) ||
+      !d.cpg.finite()) {
+    d.valid = false;
+    d.reason = "simulation diverged at t = " + std::to_string(d.sim_seconds) + " s";
+    return;
+  }
+  double yaw_change = s.torso_yaw_rad - d.previous_yaw_rad;
+  yaw_change = std::remainder(yaw_change, 2 * std::numbers::pi);  // unwrap
+  d.previous_yaw_rad = s.torso_yaw_rad;
+  d.fitness.add_tick(model.tick_s(), s.torso_pitch_rad, s.torso_roll_rad, yaw_change);
+  Oscillation& sums = d.squared_sums;
+  sums.rms_pitch_rad += s.torso_pitch_rad * s.torso_pitch_rad;
+  sums.rms_roll_rad += s.torso_roll_rad * s.torso_roll_rad;
+  sums.rms_pitch_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.y(), 2);
+  sums.rms_roll_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.x(), 2);
+  ++d.measured_ticks;
+  if (has_fallen(settings.fall, s.torso_position_m.z(), d.start_position_m.z(), s.torso_pitch_rad, s.torso_roll_rad)) {
+    d.fell = true;
+    d.fall_time_s = d.sim_seconds;
+  }
+}
+
+EpisodeResult result_of(const EpisodeModel& model, const EpisodeData& d) {
+  const EpisodeSettings& settings = model.settings();
+  EpisodeResult result;
+  result.genome = d.genome;
+  result.fell = d.fell;
+  result.fall_time_s = d.fall_time_s;
+  result.valid = d.valid;
+  result.reason = d.reason;
+  result.sim_seconds = d.sim_seconds;
+  result.distance_m = d.sensors.torso_position_m.x() - d.start_position_m.x();
+  result.lateral_drift_m = d.sensors.torso_position_m.y() - d.start_position_m.y();
+  result.mean_velocity_mps = result.distance_m / settings.seconds;
+  if (d.measured_ticks > 0) {
+    const double n = static_cast<double>(d.measured_ticks);
+    const Oscillation& sums = d.squared_sums;
+    result.oscillation = {std::sqrt(sums.rms_pitch_rad / n), std::sqrt(sums.rms_roll_rad / n),
+                          std::sqrt(sums.rms_pitch_rate_rad_s / n), std::sqrt(sums.rms_roll_rate_rad_s / n)};
+  }
+  if (d.sls) result.sls = SlsOutcome{d.sls->gains(), d.sls->mean_error(), d.sls->learning_steps()};
+  result.fitness = result.valid ? d.fitness.finish(result.distance_m, result.fell, result.sim_seconds)
+                                : FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
+  return result;
+}
+
+EpisodeResult run_episode(const EpisodeModel& model, const Genome& genome, const TraceSink& trace) {
+  EpisodeData data(model, genome);
+  while (!data.done()) {
+    step_control(model, data);
+    if (trace) trace(data);
+    step_physics(model, data);
+  }
+  return result_of(model, data);
+}
+
+EpisodeResult run_episode(const robot_model::RobotModel& robot, const Genome& genome, const EpisodeSettings& settings) {
+  return run_episode(EpisodeModel(robot, settings), genome);
+}
+
+}  // namespace eros::evaluator

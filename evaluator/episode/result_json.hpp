@@ -1,0 +1,13 @@
+#pragma once
+// An episode's result as JSON: the fields shared by `eros eval`, evaluation events and
+// server results (docs/events.md defines each).
+
+#include <nlohmann/json.hpp>
+
+#include "evaluator/episode/episode.hpp"
+
+namespace eros::evaluator {
+
+nlohmann::json result_fields(const EpisodeResult& result);
+
+}  // namespace eros::evaluator

@@ -1,0 +1,95 @@
+#include "evaluator/episode/trace.hpp"
+
+#include <nlohmann/json.hpp>
+
+namespace eros::evaluator {
+namespace {
+
+nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The SLS network's weights (rnn/elman.hpp: V hidden × inputs, U hidden × hidden, W outputs × hidden).
+nlohmann::json network_json(const rnn::ElmanNetwork& n) {
+  return {{"seed", n.settings().seed},       {"V", matrix_json(n.V())},
+          {"U", matrix_json(n.U())},         {"W", matrix_json(n.W())},
+          {"hidden_bias", matrix_json(n.hidden_bias())}, {"output_bias", matrix_json(n.output_bias())}};
+}
+
+}  // namespace
+
+std::vector<KeyPoint> key_points(const robot_model::RobotModel& model) {
+  const int torso = model.link_index("torso");
+  const double head_top_m = model.links()[torso].shapes.back().centre_m.z() +
+                            model.links()[torso].shapes.back().box_size_m.z() / 2;
+  std::vector<KeyPoint> points = {{"pelvis", torso, {0, 0, 0}}, {"head_top", torso, {0, 0, head_top_m}}};
+  for (const std::string side : {"left", "right"}) {
+    const auto& front = model.sole_sensors()[side == "left" ? 0 : 4].position_m;  // front-left corner
+    const auto& rear = model.sole_sensors()[side == "left" ? 3 : 7].position_m;   // rear-left corner
+    const int foot = model.link_index(side + "_foot"), forearm = model.link_index(side + "_forearm");
+    points.push_back({side + "_hip", model.link_index(side + "_thigh"), {0, 0, 0}});
+    points.push_back({side + "_knee", model.link_index(side + "_shin"), {0, 0, 0}});
+    points.push_back({side + "_ankle", foot, {0, 0, 0}});
+    points.push_back({side + "_toe", foot, {front.x(), 0, front.z()}});
+    points.push_back({side + "_heel", foot, {rear.x(), 0, rear.z()}});
+    points.push_back({side + "_shoulder", model.link_index(side + "_upper_arm"), {0, 0, 0}});
+    points.push_back({side + "_elbow", forearm, {0, 0, 0}});
+    points.push_back({side + "_hand", forearm, 2 * model.links()[forearm].com_m});
+  }
+  return points;
+}
+
+TraceWriter::TraceWriter(std::ostream& out, const EpisodeModel& model)
+    : out_(out), model_(model), points_(key_points(model.robot())) {
+  const robot_model::RobotModel& robot = model.robot();
+  const EpisodeSettings& settings = model.settings();
+  nlohmann::json joints = nlohmann::json::array(), links = nlohmann::json::array();
+  for (const auto& j : robot.joints())
+    joints.push_back({{"name", j.name}, {"table1_index", j.table1_index ? nlohmann::json(*j.table1_index) : nlohmann::json(nullptr)}});
+  for (const auto& l : robot.links()) links.push_back(l.name);
+  nlohmann::json point_names = nlohmann::json::array();
+  for (const KeyPoint& p : points_) point_names.push_back(p.name);
+  nlohmann::json header = {{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
+                           {"key_points", point_names}, {"physics_step_s", settings.world.time_step_s},
+                           {"sls_initial_weights", nullptr}};
+  if (settings.sls.enabled) {  // the network the episode starts from: same settings, same seed
+    const StabilityLearner sls(settings.sls, settings.world.time_step_s);
+    header["sls_initial_weights"] = network_json(sls.network());
+  }
+  out_ << header.dump() << '\n';
+}
+
+void TraceWriter::tick(const EpisodeData& d) {
+  nlohmann::json where = nlohmann::json::array();
+  for (const KeyPoint& p : points_) where.push_back(vec(d.robot.link_pose_world(p.link) * p.offset_m));
+  nlohmann::json theta = nlohmann::json::array();
+  for (int n = 1; n <= cpg::kCpgJoints; ++n) theta.push_back(d.cpg.joint_signal(n));
+  const robot_model::SensorReadings& s = d.sensors;
+  nlohmann::json sls = nullptr;
+  if (d.sls) sls = {{"q", d.sls->gains()}, {"input", d.sls->normalised()}, {"error", d.sls->error()}};
+  out_ << nlohmann::json({{"t", d.time_s},
+                          {"torso_position_m", vec(s.torso_position_m)},
+                          {"torso_pitch_rad", s.torso_pitch_rad},
+                          {"torso_roll_rad", s.torso_roll_rad},
+                          {"torso_yaw_rad", s.torso_yaw_rad},
+                          {"angular_velocity_rad_s", vec(s.torso_angular_velocity_rad_s)},
+                          {"sole_force_n", s.sole_force_n},
+                          {"theta", theta},
+                          {"target_rad", d.robot.joint_targets()},
+                          {"angle_rad", s.joint_angle_rad},
+                          {"key_points_m", where},
+                          {"push_force_n", vec(d.push_force_n)},
+                          {"sls", sls}})
+              .dump()
+       << '\n';
+}
+
+}  // namespace eros::evaluator

@@ -1,0 +1,75 @@
+#include "evaluator/evolution/events.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+namespace eros::evaluator {
+
+EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
+  const std::string lock_path = path + ".lock";
+  lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw std::runtime_error("cannot create the lock file '" + lock_path + "'");
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    throw std::runtime_error("another process is writing the events file '" + path + "' (it holds '" + lock_path + "')");
+  }
+  std::error_code error;
+  if (keep_bytes == 0) {
+    std::ofstream create(path, std::ios::trunc);
+    if (!create) throw std::runtime_error("cannot write the events file '" + path + "'");
+  } else {
+    const auto size = std::filesystem::file_size(path, error);
+    if (error) throw std::runtime_error("cannot read the events file '" + path + "': " + error.message());
+    if (size < keep_bytes)
+      throw std::runtime_error("the events file '" + path + "' is shorter than its checkpoint says (" +
+                               std::to_string(size) + " < " + std::to_string(keep_bytes) + " bytes)");
+    std::filesystem::resize_file(path, keep_bytes, error);  // drop lines written after the checkpoint
+    if (error) throw std::runtime_error("cannot truncate the events file '" + path + "': " + error.message());
+  }
+  out_.open(path, std::ios::app | std::ios::binary);
+  if (!out_) throw std::runtime_error("cannot append to the events file '" + path + "'");
+  bytes_ = keep_bytes;
+}
+
+EventWriter::~EventWriter() {
+  if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
+}
+
+EventWriter::EventWriter(EventWriter&& other) noexcept
+    : path_(std::move(other.path_)), out_(std::move(other.out_)), bytes_(other.bytes_), lock_fd_(other.lock_fd_) {
+  other.lock_fd_ = -1;
+}
+
+void EventWriter::write(nlohmann::json event) {
+  event["schema"] = kEventSchema;
+  const std::string line = event.dump() + "\n";
+  out_ << line << std::flush;
+  if (!out_) throw std::runtime_error("write to the events file '" + path_ + "' failed");
+  bytes_ += line.size();
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+nlohmann::json without_timing(nlohmann::json event) {
+  if (event.is_object()) {
+    for (const char* field : kTimingFields) event.erase(field);
+    for (auto& [key, value] : event.items()) value = without_timing(value);
+  }
+  return event;
+}
+
+}  // namespace eros::evaluator

@@ -1,0 +1,289 @@
+#include "evaluator/evolution/evolution.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "evaluator/episode/result_json.hpp"
+#include "evaluator/episode/settings_json.hpp"
+
+namespace eros::evaluator {
+namespace {
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+
+// Settings checked before anything is opened or written.
+const EvolutionSettings& checked(const EvolutionSettings& s) {
+  if (const std::string why = validate(s); !why.empty()) throw std::invalid_argument("evolution settings: " + why);
+  return s;
+}
+
+}  // namespace
+
+std::string validate(const EvolutionSettings& s) {
+  if (std::string why = ga::validate(s.ga); !why.empty()) return why;
+  if (std::string why = validate(s.episode); !why.empty()) return why;
+  if (s.runs < 1 || s.runs > 1000) return "runs must be in [1, 1000], got " + std::to_string(s.runs);
+  return {};
+}
+
+nlohmann::json to_json(const EvolutionSettings& s) {
+  return {{"seed", std::to_string(s.seed)}, {"runs", s.runs}, {"ga", ga::to_json(s.ga)}, {"episode", to_json(s.episode)}};
+}
+
+EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config) {
+  if (!config.is_object()) throw std::invalid_argument("the config must be a JSON object");
+  for (const auto& [key, value] : config.items()) {
+    if (key == "seed") {
+      if (value.is_number_unsigned()) base.seed = value.get<std::uint64_t>();
+      else if (value.is_string()) base.seed = std::stoull(value.get<std::string>());
+      else throw std::invalid_argument("config field 'seed' must be a non-negative integer");
+    } else if (key == "runs") {
+      if (!value.is_number_integer()) throw std::invalid_argument("config field 'runs' must be an integer");
+      base.runs = value.get<int>();
+    } else if (key == "ga") {
+      nlohmann::json merged = ga::to_json(base.ga);
+      if (!value.is_object()) throw std::invalid_argument("config field 'ga' must be an object");
+      for (const auto& [k, v] : value.items()) merged[k] = v;
+      base.ga = ga::ga_settings_from_json(merged);
+    } else if (key == "episode") {
+      apply_overrides(base.episode, value);
+    } else {
+      throw std::invalid_argument("unknown config field '" + key + "'");
+    }
+  }
+  return base;
+}
+
+std::string checkpoint_path(const std::string& events_path) { return events_path + ".checkpoint.json"; }
+
+Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
+                     const std::string& events_path, std::uint64_t keep_bytes)
+    : model_(model),
+      pool_(pool),
+      settings_(checked(settings)),
+      problem_(settings_.episode.genes),
+      events_(events_path, keep_bytes),
+      start_s_(now_s()) {}
+
+Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
+                     const std::string& events_path)
+    : Evolution(model, pool, settings, events_path, 0) {
+  for (int r = 0; r < settings_.runs; ++r) {
+    runs_.emplace_back(settings_.ga, problem_.bounds(), settings_.seed + static_cast<std::uint64_t>(r));
+    details_.emplace_back();
+    events_.write({{"event", "run"},
+                   {"run_id", r},
+                   {"seed", std::to_string(settings_.seed + r)},
+                   {"version", "0.1.0"},
+                   {"threads", pool.threads()},
+                   {"host_threads", std::thread::hardware_concurrency()},
+                   {"started_utc", utc_now()},
+                   {"settings", to_json(settings_)}});
+  }
+}
+
+Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path) {
+  const std::string path = checkpoint_path(events_path);
+  std::ifstream file(path);
+  if (!file) throw std::runtime_error("no checkpoint '" + path + "' to resume from");
+  nlohmann::json checkpoint;
+  try {
+    checkpoint = nlohmann::json::parse(file);
+    const EvolutionSettings settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
+    Evolution evolution(model, pool, settings, events_path, checkpoint.at("events_bytes").get<std::uint64_t>());
+    for (const auto& state : checkpoint.at("runs")) evolution.runs_.push_back(ga::SteadyStateGa::from_json(state));
+    for (const auto& run : checkpoint.at("details")) {
+      std::map<long long, nlohmann::json> details;
+      for (const auto& [id, value] : run.items()) details[std::stoll(id)] = value;
+      evolution.details_.push_back(std::move(details));
+    }
+    if (static_cast<int>(evolution.runs_.size()) != settings.runs || evolution.details_.size() != evolution.runs_.size())
+      throw std::runtime_error("the checkpoint's runs do not match its settings");
+    return evolution;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("checkpoint '" + path + "' is not usable: " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("checkpoint '" + path + "' is not usable: " + e.what());
+  }
+}
+
+double Evolution::elapsed_s() const { return now_s() - start_s_; }
+
+void Evolution::save_checkpoint() const {
+  nlohmann::json runs = nlohmann::json::array(), details = nlohmann::json::array();
+  for (const auto& r : runs_) runs.push_back(r.to_json());
+  for (const auto& d : details_) {
+    nlohmann::json run = nlohmann::json::object();
+    for (const auto& [id, value] : d) run[std::to_string(id)] = value;
+    details.push_back(run);
+  }
+  const nlohmann::json checkpoint = {{"schema", kEventSchema},
+                                     {"events_bytes", events_.bytes()},
+                                     {"settings", to_json(settings_)},
+                                     {"runs", runs},
+                                     {"details", details}};
+  // Temp file + rename: a reader (or a resume after SIGKILL) sees the old or the new one, whole.
+  const std::string path = checkpoint_path(events_.path());
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream out(temp, std::ios::trunc);
+    out << checkpoint.dump() << '\n';
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write the checkpoint '" + temp + "'");
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) throw std::runtime_error("cannot replace the checkpoint '" + path + "': " + error.message());
+}
+
+void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
+                                    const std::vector<std::vector<std::vector<double>>>& genomes,
+                                    std::vector<std::vector<double>>& fitness) {
+  struct Slot {
+    std::size_t r;  ///< position in run_ids
+    std::size_t k;  ///< offspring number
+    long long index;
+    std::uint64_t seed;  ///< the individual's seed, derived from (run seed, index), logged for replay
+  };
+  std::vector<EvaluationJob> jobs;
+  std::vector<Slot> slots;
+  for (std::size_t r = 0; r < run_ids.size(); ++r) {
+    const ga::SteadyStateGa& run = runs_[run_ids[r]];
+    for (std::size_t k = 0; k < genomes[r].size(); ++k) {
+      const long long index = run.evaluations() + static_cast<long long>(k);
+      jobs.push_back({genomes[r][k], &settings_.episode});
+      slots.push_back({r, k, index, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index))});
+    }
+  }
+  const std::vector<EvaluationOutcome> outcomes = pool_.evaluate(jobs);
+  evaluations_this_process_ += static_cast<long long>(jobs.size());
+  fitness.assign(run_ids.size(), {});
+  for (std::size_t r = 0; r < run_ids.size(); ++r) fitness[r].resize(genomes[r].size());
+  // Written in run and offspring order, whatever order the threads finished in.
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const Slot& slot = slots[j];
+    const int run_id = run_ids[slot.r];
+    const EvaluationOutcome& o = outcomes[j];
+    fitness[slot.r][slot.k] = o.result.fitness.total;
+    nlohmann::json event = {{"event", "evaluation"},
+                            {"run_id", run_id},
+                            {"generation", runs_[run_id].initialised() ? runs_[run_id].generation() + 1 : 0},
+                            {"index", slot.index},
+                            {"seed", std::to_string(slot.seed)}};
+    event.update(result_fields(o.result));
+    event["genome"] = jobs[j].genome;
+    event["wall_ms"] = o.wall_ms;
+    details_[run_id][slot.index] = {{"fitness", event["fitness"]},
+                                         {"distance_m", o.result.distance_m},
+                                         {"fell", o.result.fell}};
+    events_.write(event);
+  }
+}
+
+void Evolution::write_generation(int run_id, int replaced) {
+  const ga::SteadyStateGa& run = runs_[run_id];
+  // Keep details only for the current population.
+  std::map<long long, nlohmann::json> kept;
+  double mean = 0;
+  for (const ga::Individual& i : run.population()) {
+    kept[i.id] = details_[run_id].at(i.id);
+    mean += i.fitness;
+  }
+  details_[run_id] = std::move(kept);
+  const ga::Individual& best = run.best();
+  const nlohmann::json& d = details_[run_id].at(best.id);
+  events_.write({{"event", "generation"},
+                 {"run_id", run_id},
+                 {"generation", run.generation()},
+                 {"evaluations", run.evaluations()},
+                 {"replaced", replaced},
+                 {"best_fitness", d.at("fitness")},
+                 {"best_genome", best.genome},
+                 {"best_id", best.id},
+                 {"best_distance_m", d.at("distance_m")},
+                 {"best_fell", d.at("fell")},
+                 {"mean_fitness", mean / static_cast<double>(run.population().size())},
+                 {"wall_s", elapsed_s()},
+                 {"evaluations_per_s", static_cast<double>(evaluations_this_process_) / std::max(1e-9, elapsed_s())}});
+}
+
+void Evolution::write_done(int run_id, EvolutionStatus status) {
+  const ga::SteadyStateGa& run = runs_[run_id];
+  nlohmann::json event = {{"event", "done"},
+                          {"run_id", run_id},
+                          {"status", status == EvolutionStatus::finished ? "finished" : "interrupted"},
+                          {"generations", run.generation()},
+                          {"evaluations", run.evaluations()},
+                          {"wall_s", elapsed_s()}};
+  if (run.initialised()) {
+    event["best_genome"] = run.best().genome;
+    event["best_fitness"] = details_[run_id].at(run.best().id).at("fitness");
+  }
+  events_.write(event);
+}
+
+EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
+                               const std::function<void(const EvolutionProgress&)>& progress) {
+  auto stopped = [&] { return stop != nullptr && stop->load(); };
+  auto report = [&] {
+    if (!progress) return;
+    EvolutionProgress p;
+    p.generation = settings_.ga.generations;
+    p.best_fitness = 1e300;
+    for (const auto& r : runs_) {
+      if (!r.finished()) p.generation = std::min(p.generation, r.generation());
+      if (r.initialised()) p.best_fitness = std::min(p.best_fitness, r.best().fitness);
+    }
+    p.generations = settings_.ga.generations;
+    p.evaluations = evaluations_this_process_;
+    p.elapsed_s = elapsed_s();
+    progress(p);
+  };
+
+  std::vector<int> pending;
+  for (int r = 0; r < static_cast<int>(runs_.size()); ++r)
+    if (!runs_[r].initialised()) pending.push_back(r);
+  if (!pending.empty()) {
+    std::vector<std::vector<std::vector<double>>> genomes;
+    for (int r : pending) genomes.push_back(runs_[r].initial_genomes());
+    std::vector<std::vector<double>> fitness;
+    evaluate_and_record(pending, genomes, fitness);
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      runs_[pending[i]].set_initial(genomes[i], fitness[i]);
+      write_generation(pending[i], 0);
+    }
+    save_checkpoint();
+    report();
+  }
+
+  for (;;) {
+    std::vector<int> active;
+    for (int r = 0; r < static_cast<int>(runs_.size()); ++r)
+      if (!runs_[r].finished()) active.push_back(r);
+    if (active.empty()) break;
+    if (stopped()) {
+      for (int r : active) write_done(r, EvolutionStatus::interrupted);
+      return EvolutionStatus::interrupted;
+    }
+    std::vector<std::vector<std::vector<double>>> offspring;
+    for (int r : active) offspring.push_back(runs_[r].make_offspring());
+    std::vector<std::vector<double>> fitness;
+    evaluate_and_record(active, offspring, fitness);
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      const int replaced = runs_[active[i]].insert(offspring[i], fitness[i]);
+      write_generation(active[i], replaced);
+    }
+    save_checkpoint();
+    report();
+  }
+  for (int r = 0; r < static_cast<int>(runs_.size()); ++r) write_done(r, EvolutionStatus::finished);
+  return EvolutionStatus::finished;
+}
+
+}  // namespace eros::evaluator

@@ -1,0 +1,86 @@
+#pragma once
+// An evolution: R independent SSGA runs (seeds S..S+R−1) sharing one evaluation pool,
+// writing the JSON-lines events of docs/events.md and a checkpoint after every
+// generation, so that a run killed at any moment resumes to the same events.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluator/episode/episode.hpp"
+#include "evaluator/evolution/events.hpp"
+#include "evaluator/pool/pool.hpp"
+#include "ga/ssga.hpp"
+
+namespace eros::evaluator {
+
+struct EvolutionSettings {
+  ga::GaSettings ga;           ///< the paper's defaults: population 16, 500 generations, λ = 1
+  EpisodeSettings episode;     ///< 9 s episodes, ε = 0.3, 0.3, 0.7; its `genes` make the walking problem
+  std::uint64_t seed = 1;      ///< run r uses seed + r
+  int runs = 1;
+};
+
+std::string validate(const EvolutionSettings& settings);
+nlohmann::json to_json(const EvolutionSettings& settings);
+/// A config file: {"seed": .., "runs": .., "ga": {...}, "episode": {...}}; unknown fields
+/// are rejected. Applied on top of `base`.
+EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config);
+
+struct EvolutionProgress {
+  int generation = 0;           ///< of the slowest unfinished run
+  int generations = 0;
+  double best_fitness = 0;      ///< best over all runs
+  long long evaluations = 0;    ///< this process
+  double elapsed_s = 0;
+};
+
+enum class EvolutionStatus { finished, interrupted };
+
+/// The checkpoint that belongs to an events file.
+std::string checkpoint_path(const std::string& events_path);
+
+class Evolution {
+ public:
+  /// A new evolution writing `events_path` (replaced if it exists).
+  Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
+            const std::string& events_path);
+  /// Continues from the checkpoint of `events_path`. Throws std::runtime_error naming the
+  /// file when there is no usable checkpoint.
+  static Evolution resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path);
+
+  const EvolutionSettings& settings() const { return settings_; }
+  /// Runs until every run has all its generations, or `stop` becomes true (then the
+  /// generation in flight is finished, checkpointed, and the runs end "interrupted").
+  EvolutionStatus run(const std::atomic<bool>* stop = nullptr,
+                      const std::function<void(const EvolutionProgress&)>& progress = {});
+  const std::vector<ga::SteadyStateGa>& runs() const { return runs_; }
+
+ private:
+  Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
+            const std::string& events_path, std::uint64_t keep_bytes);
+  void evaluate_and_record(const std::vector<int>& run_ids, const std::vector<std::vector<std::vector<double>>>& genomes,
+                           std::vector<std::vector<double>>& fitness);
+  void write_generation(int run_id, int replaced);
+  void write_done(int run_id, EvolutionStatus status);
+  void save_checkpoint() const;
+  double elapsed_s() const;
+
+  const robot_model::RobotModel& model_;
+  EvaluationPool& pool_;
+  EvolutionSettings settings_;  ///< checked before events_ opens its file
+  WalkingProblem problem_;
+  EventWriter events_;
+  std::vector<ga::SteadyStateGa> runs_;
+  /// Result fields of the current population members, per run, by individual id.
+  std::vector<std::map<long long, nlohmann::json>> details_;
+  long long evaluations_this_process_ = 0;
+  double start_s_ = 0;
+};
+
+}  // namespace eros::evaluator

@@ -1,0 +1,88 @@
+#include "robot_model/cpg/walking_controller.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace eros::cpg {
+namespace {
+// Table 1 numbering (READING.md §2): 1/3 hip-x R/L, 2/4 knee R/L, 5/6 hip-y R/L,
+// 7/8 ankle-x R/L, 9/10 ankle-y R/L, 11/14 hand-y R/L, 12/13 hand-x R/L.
+constexpr int kHipPitchR = 1, kKneeR = 2, kHipPitchL = 3, kKneeL = 4, kHipRollR = 5, kHipRollL = 6;
+constexpr int kAnklePitchR = 7, kAnklePitchL = 8, kAnkleRollR = 9, kAnkleRollL = 10;
+constexpr int kShoulderRollR = 11, kShoulderPitchR = 12, kShoulderPitchL = 13, kShoulderRollL = 14;
+}  // namespace
+
+std::string validate(const WalkingDesign& d) {
+  if (std::string why = validate(d.oscillator); !why.empty()) return why;
+  if (!(std::isfinite(d.pitch_rate_filter_s) && d.pitch_rate_filter_s >= 0)) return "pitch_rate_filter_s must be >= 0";
+  if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
+    return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
+  return {};
+}
+
+WalkingController::WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design)
+    : model_(model), design_(design), joint_of_table1_(kCpgJoints + 1, -1) {
+  if (const std::string why = validate(design); !why.empty()) throw std::invalid_argument("walking design: " + why);
+  const auto& joints = model.joints();
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].table1_index) joint_of_table1_.at(*joints[j].table1_index) = static_cast<int>(j);
+  for (int n = 1; n <= kCpgJoints; ++n)
+    if (joint_of_table1_[n] < 0)
+      throw std::invalid_argument("walking controller: the model has no joint for Table 1 joint " + std::to_string(n));
+  left_hip_yaw_ = model.joint_index("left_hip_yaw");
+  right_hip_yaw_ = model.joint_index("right_hip_yaw");
+  left_elbow_ = model.joint_index("left_elbow");
+  right_elbow_ = model.joint_index("right_elbow");
+}
+
+double WalkingController::ramp(double t) const {
+  if (t <= design_.ramp_start_s) return 0;
+  if (t >= design_.ramp_end_s) return 1;
+  const double phase = (t - design_.ramp_start_s) / (design_.ramp_end_s - design_.ramp_start_s);
+  return 0.5 - 0.5 * std::cos(std::numbers::pi * phase);
+}
+
+void WalkingController::targets(double time_s, double tick_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors,
+                                State& state, std::vector<double>& out) const {
+  const WalkingDesign& d = design_;
+  // Contact impacts make the raw gyro spiky; fed straight back they make the hips chatter.
+  const double alpha = d.pitch_rate_filter_s > 0 ? tick_s / (d.pitch_rate_filter_s + tick_s) : 1.0;
+  state.pitch_rate_rad_s += alpha * (sensors.torso_angular_velocity_rad_s.y() - state.pitch_rate_rad_s);
+  out.assign(model_.joints().size(), 0.0);
+  const double a = ramp(time_s);
+  auto theta = [&](int n) { return a * cpg.joint_signal(n); };
+  const double pitch_feedback = d.hip_pitch_per_torso_pitch * sensors.torso_pitch_rad +
+                                d.hip_pitch_per_torso_pitch_rate * state.pitch_rate_rad_s;
+  const double roll_feedback = d.hip_roll_per_torso_roll * sensors.torso_roll_rad;
+
+  for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
+                                        std::array{kHipPitchL, kKneeL, kAnklePitchL}}) {
+    const double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
+    const double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
+    out[joint_of(hip)] = hip_pitch + pitch_feedback;
+    out[joint_of(knee)] = knee_angle;
+    // Foot-flat: the ankle cancels hip + knee (taken before feedback), plus a small CPG part.
+    out[joint_of(ankle)] =
+        -(hip_pitch + knee_angle) + d.ankle_pitch_cpg_gain * a * (cpg.joint_signal(ankle) - d.ankle_pitch_cpg_offset);
+  }
+  for (const int n : {kHipRollR, kHipRollL}) out[joint_of(n)] = d.hip_roll_gain * theta(n) + roll_feedback;
+  for (const int n : {kAnkleRollR, kAnkleRollL}) out[joint_of(n)] = d.ankle_roll_gain * theta(n);
+  for (const int n : {kShoulderPitchR, kShoulderPitchL}) out[joint_of(n)] = d.shoulder_pitch_gain * theta(n);
+  out[joint_of(kShoulderRollR)] = -d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollR);
+  out[joint_of(kShoulderRollL)] = d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollL);
+  // Straight walking (the paper has no turning): hip-z only holds the heading.
+  out[left_hip_yaw_] = out[right_hip_yaw_] = d.hip_yaw_per_torso_yaw * sensors.torso_yaw_rad;
+  out[left_elbow_] = out[right_elbow_] = d.elbow_rad;
+}
+
+std::vector<double> WalkingController::initial_posture() const {
+  std::vector<double> out;
+  const MatsuokaNetwork network = MatsuokaNetwork::eros(design_.oscillator);
+  const MatsuokaState resting(network, SynapseWeights{1, 1, 1, 1, 1, 1, 1}, 0.0);
+  State state;
+  targets(0.0, 0.0, resting, robot_model::SensorReadings{}, state, out);
+  return out;
+}
+
+}  // namespace eros::cpg

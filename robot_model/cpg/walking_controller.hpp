@@ -1,0 +1,68 @@
+#pragma once
+// The walking controller: CPG joint signals Θ_n, the posture and the fixed feedback
+// design turned into joint targets for all 18 joints (docs/controller.md says why each
+// piece is there and what it was measured to be worth).
+
+#include <string>
+#include <vector>
+
+#include "robot_model/cpg/matsuoka_network.hpp"
+#include "robot_model/robot.hpp"
+#include "robot_model/robot_model.hpp"
+
+namespace eros::cpg {
+
+/// Fixed design: everything about the walk that the genome (S1–S7) does not set.
+struct WalkingDesign {
+  MatsuokaParameters oscillator;
+  // Output mapping, joint = posture + sign·gain·Θ (NETWORK.md §5, rescaled as in §13).
+  double hip_pitch_posture_rad = 0.50, hip_pitch_gain = -0.28;   ///< sign −1 walks forward
+  double knee_posture_rad = -1.00, knee_gain = 0.128;
+  double hip_roll_gain = 0.132;                                  ///< lateral sway
+  double ankle_roll_gain = -0.132;                               ///< same Θ as hip roll, opposite sign: sole stays level
+  double ankle_pitch_cpg_gain = -0.04, ankle_pitch_cpg_offset = 0.097;  ///< small CPG part on top of foot-flat
+  double shoulder_pitch_gain = 0.132;
+  double shoulder_roll_posture_rad = 0.20, shoulder_roll_gain = 0.022;  ///< posture: arms out (mirrored)
+  double elbow_rad = 0.5;
+  // Feedback with fixed gains (in the spirit of Eq. 11: tilt and angular velocity into the hips).
+  double hip_pitch_per_torso_pitch = -1.0;        ///< rad per rad, both hips
+  double hip_pitch_per_torso_pitch_rate = -0.06;  ///< rad per rad/s
+  double pitch_rate_filter_s = 0.02;              ///< first-order low-pass on the gyro (0: none)
+  double hip_roll_per_torso_roll = -0.15;         ///< rad per rad, both hips
+  double hip_yaw_per_torso_yaw = 0.0;             ///< rad per rad, both hips: holds the heading
+  // Start-up: the oscillating part is blended in with a cosine ramp.
+  double ramp_start_s = 0.5, ramp_end_s = 3.0;
+};
+
+std::string validate(const WalkingDesign& design);
+
+/// Joint indices of the model for each Table 1 joint, found once.
+class WalkingController {
+ public:
+  /// What the controller remembers between ticks; owned by the episode.
+  struct State {
+    double pitch_rate_rad_s = 0;  ///< low-passed gyro pitch rate
+  };
+
+  WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design);
+
+  /// Joint targets (rad, model joint order) at time t from the CPG and the sensors;
+  /// `tick_s` is the time since the last call.
+  void targets(double time_s, double tick_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors, State& state,
+               std::vector<double>& out) const;
+  /// The posture the walk starts from (t = 0, no oscillation, no feedback).
+  std::vector<double> initial_posture() const;
+  /// 0 before the ramp, 1 after, a cosine in between.
+  double ramp(double time_s) const;
+  const WalkingDesign& design() const { return design_; }
+  /// Model joint index of Table 1 joint n (1..14).
+  int joint_of(int table1_index) const { return joint_of_table1_[table1_index]; }
+
+ private:
+  const robot_model::RobotModel& model_;
+  WalkingDesign design_;
+  std::vector<int> joint_of_table1_;  ///< index 1..14
+  int left_hip_yaw_, right_hip_yaw_, left_elbow_, right_elbow_;
+};
+
+}  // namespace eros::cpg

@@ -1,0 +1,176 @@
+#include "evaluator/evolution/evolution.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include <catch2/catch.hpp>
+
+#include "tests/test_support.hpp"
+
+using namespace eros;
+
+namespace {
+
+using eros::test::eros_model;
+
+// Short episodes keep these tests quick; everything else is the paper's setting.
+evaluator::EvolutionSettings small(int offspring = 1) {
+  evaluator::EvolutionSettings s;
+  s.ga.population = 4;
+  s.ga.generations = 3;
+  s.ga.offspring = offspring;
+  s.episode.seconds = 0.3;
+  s.seed = 9;
+  return s;
+}
+
+std::string temp_path(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "eros_evolution_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::vector<nlohmann::json> read_events(const std::string& path, bool strip_timing = true) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    nlohmann::json e = nlohmann::json::parse(line);
+    out.push_back(strip_timing ? evaluator::without_timing(e) : e);
+  }
+  return out;
+}
+
+std::vector<nlohmann::json> evolve(const evaluator::EvolutionSettings& s, int threads, const std::string& name) {
+  evaluator::EvaluationPool pool(eros_model(), threads);
+  const std::string path = temp_path(name);
+  evaluator::Evolution evolution(eros_model(), pool, s, path);
+  REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+  return read_events(path);
+}
+
+}  // namespace
+
+TEST_CASE("events follow the documented shape: run, evaluations, generations, done") {
+  const auto events = evolve(small(), 2, "shape.jsonl");
+  REQUIRE(events.size() == 1 + 4 + 1 + 3 * (1 + 1) + 1);
+  for (const auto& e : events) {
+    CHECK(e["schema"] == evaluator::kEventSchema);
+    CHECK(e.contains("event"));
+  }
+  CHECK(events.front()["event"] == "run");
+  CHECK(events.front()["settings"]["ga"]["population"] == 4);
+  CHECK(events[1]["event"] == "evaluation");
+  for (const char* key : {"run_id", "generation", "index", "seed", "genome", "fitness", "distance_m", "fell", "valid",
+                          "sim_seconds"})
+    CHECK(events[1].contains(key));
+  CHECK(events[5]["event"] == "generation");
+  CHECK(events[5]["generation"] == 0);
+  for (const char* key : {"best_fitness", "best_genome", "mean_fitness", "evaluations"}) CHECK(events[5].contains(key));
+  CHECK(events.back()["event"] == "done");
+  CHECK(events.back()["status"] == "finished");
+  CHECK(events.back()["generations"] == 3);
+  // The best never gets worse in an SSGA that replaces only when better.
+  double best = 1e9;
+  for (const auto& e : events)
+    if (e["event"] == "generation") {
+      CHECK(e["best_fitness"]["total"].get<double>() <= best);
+      best = e["best_fitness"]["total"].get<double>();
+    }
+}
+
+TEST_CASE("every event has exactly the fields docs/events.md documents") {
+  // Parse the doc's tables: "### kind" then rows "| field | type | meaning |".
+  std::map<std::string, std::set<std::string>> documented;
+  std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
+  REQUIRE(doc);
+  std::string line, kind;
+  while (std::getline(doc, line)) {
+    if (line.rfind("### ", 0) == 0) kind = line.substr(4);
+    else if (!kind.empty() && line.rfind("| ", 0) == 0) {
+      const std::string field = line.substr(2, line.find(" |", 2) - 2);
+      if (field != "field" && field.find("---") == std::string::npos) documented[kind].insert(field);
+    }
+  }
+  REQUIRE(documented.size() == 4);
+  const std::string path = temp_path("fields.jsonl");
+  {
+    evaluator::EvaluationPool pool(eros_model(), 2);
+    evaluator::Evolution evolution(eros_model(), pool, small(), path);
+    evolution.run();
+  }
+  std::map<std::string, int> seen;
+  for (const auto& e : read_events(path, false)) {
+    const std::string kind = e["event"];
+    INFO(kind);
+    std::set<std::string> keys;
+    for (const auto& [key, value] : e.items()) keys.insert(key);
+    CHECK(keys == documented[kind]);
+    ++seen[kind];
+  }
+  CHECK(seen.size() == 4);
+}
+
+TEST_CASE("same seed, one or two threads: identical events apart from timing") {
+  CHECK(evolve(small(), 1, "t1.jsonl") == evolve(small(), 2, "t2.jsonl"));
+}
+
+TEST_CASE("four offspring per generation, one or two threads: identical events apart from timing") {
+  const auto one = evolve(small(4), 1, "o1.jsonl");
+  CHECK(one == evolve(small(4), 2, "o2.jsonl"));
+  CHECK(std::count_if(one.begin(), one.end(), [](const auto& e) { return e["event"] == "evaluation"; }) == 4 + 3 * 4);
+}
+
+TEST_CASE("several runs share one pool, each with its own seed") {
+  auto s = small();
+  s.runs = 2;
+  const auto events = evolve(s, 2, "runs.jsonl");
+  CHECK(events[0]["seed"] == "9");
+  CHECK(events[1]["seed"] == "10");
+  auto single = small();
+  single.seed = 10;
+  // Run 1 of the pair is the same evolution as a lone run with seed 10.
+  std::vector<nlohmann::json> from_pair, alone;
+  for (auto e : events)
+    if (e["event"] == "generation" && e["run_id"] == 1) from_pair.push_back(e["best_genome"]);
+  for (auto e : evolve(single, 1, "single10.jsonl"))
+    if (e["event"] == "generation") alone.push_back(e["best_genome"]);
+  CHECK(from_pair == alone);
+}
+
+TEST_CASE("an interrupted evolution resumes to the events of an unbroken one") {
+  const auto reference = evolve(small(), 2, "unbroken.jsonl");
+  const std::string path = temp_path("broken.jsonl");
+  evaluator::EvaluationPool pool(eros_model(), 2);
+  std::atomic<bool> stop{false};
+  {
+    evaluator::Evolution evolution(eros_model(), pool, small(), path);
+    int generations = 0;
+    const auto status = evolution.run(&stop, [&](const evaluator::EvolutionProgress&) {
+      if (++generations == 2) stop = true;  // after the initial population and one generation
+    });
+    CHECK(status == evaluator::EvolutionStatus::interrupted);
+  }
+  CHECK(read_events(path).back()["status"] == "interrupted");
+  // A kill in the middle of the next generation leaves a partial line behind the checkpoint.
+  std::ofstream(path, std::ios::app) << "{\"event\":\"evaluation\",\"run_id\":0,\"gen";
+  evaluator::Evolution resumed = evaluator::Evolution::resume(eros_model(), pool, path);
+  CHECK(resumed.run() == evaluator::EvolutionStatus::finished);
+  CHECK(read_events(path) == reference);
+}
+
+TEST_CASE("two writers cannot share one events file") {
+  const std::string path = temp_path("locked.jsonl");
+  evaluator::EventWriter first(path, 0);
+  CHECK_THROWS_WITH(evaluator::EventWriter(path, 0), Catch::Contains("another process is writing"));
+  first.write({{"event", "run"}});
+  CHECK(read_events(path).size() == 1);  // the refused second writer did not truncate it
+}
+
+TEST_CASE("resume without a checkpoint is a clear error") {
+  evaluator::EvaluationPool pool(eros_model(), 1);
+  CHECK_THROWS_WITH(evaluator::Evolution::resume(eros_model(), pool, temp_path("never-written.jsonl")),
+                    Catch::Contains("no checkpoint"));
+}

@@ -1,0 +1,125 @@
+// The request parser: every kind of bad input gets one error naming the field and the
+// problem; good requests come out whole.
+
+#include <catch2/catch.hpp>
+
+#include "evaluator/server/protocol.hpp"
+
+using eros::evaluator::EvaluateRequest;
+using eros::evaluator::RequestLimits;
+using eros::evaluator::ProtocolError;
+using eros::evaluator::Request;
+
+namespace {
+const std::string kGenome = "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";
+
+ProtocolError error_of(const std::string& line, const RequestLimits& limits = {}) {
+  auto parsed = eros::evaluator::parse_request(line, limits, eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<ProtocolError>(parsed));
+  return std::get<ProtocolError>(parsed);
+}
+}  // namespace
+
+TEST_CASE("protocol: a full evaluate request parses with its overrides") {
+  const auto parsed = eros::evaluator::parse_request(
+      R"({"type":"evaluate","id":"run-7","schema":1,"genomes":[)" + kGenome +
+          R"(,[1,2.5,1,2.5,1,2.5,1]],"settings":{"seconds":2.5,"sls":true,"seed":9,"v_target":0.4,"epsilon":[0.1,0.2,0.3]}})",
+      RequestLimits{}, eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<Request>(parsed));
+  const Request& r = std::get<Request>(parsed);
+  CHECK(r.id == "run-7");
+  const auto& e = std::get<EvaluateRequest>(r.body);
+  REQUIRE(e.genomes.size() == 2);
+  CHECK(e.genomes[1][1] == 2.5);
+  CHECK(*e.overrides.seconds == 2.5);
+  CHECK(*e.overrides.sls);
+  CHECK(*e.overrides.seed == 9);
+  CHECK(*e.overrides.v_target == 0.4);
+  CHECK((*e.overrides.epsilon)[2] == 0.3);
+}
+
+TEST_CASE("protocol: status and shutdown requests") {
+  const auto status = eros::evaluator::parse_request(R"({"type":"status","id":3})", RequestLimits{}, eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<Request>(status));
+  CHECK(std::get<Request>(status).id == 3);
+  const auto shutdown = eros::evaluator::parse_request(R"({"type":"shutdown","id":4,"in_flight":"cancel"})", RequestLimits{}, eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<Request>(shutdown));
+  CHECK(std::get<eros::evaluator::ShutdownRequest>(std::get<Request>(shutdown).body).cancel_in_flight);
+}
+
+TEST_CASE("protocol: each bad request gets its own code and a message naming the field") {
+  struct Case {
+    std::string line, code, says;
+    bool has_id;
+  };
+  const std::vector<Case> cases = {
+      {"{not json", "invalid_json", "not valid JSON", false},
+      {R"({"type":"evaluate","id":1,"genomes":[[1,1,1,1,1,1,NaN]]})", "invalid_json", "not valid JSON", false},
+      {R"({"type":"evaluate","id":1,"genomes":[[1,1,1,1,1,1,1e999]]})", "invalid_json", "overflow", false},
+      {"[1,2,3]", "not_an_object", "must be a JSON object", false},
+      {R"({"type":"status"})", "missing_field", "'id' is required", false},
+      {R"({"type":"status","id":[1]})", "wrong_type", "'id' must be", false},
+      {R"({"type":"status","id":1.5})", "wrong_type", "'id' must be", false},
+      {R"({"id":1})", "missing_field", "'type' is required", true},
+      {R"({"type":7,"id":1})", "wrong_type", "'type' must be a string", true},
+      {R"({"type":"dance","id":1})", "unknown_type", "unknown request type 'dance'", true},
+      {R"({"type":"status","id":1,"verbose":true})", "unknown_field", "unknown field 'verbose'", true},
+      {R"({"type":"status","id":1,"schema":2})", "unsupported_schema", "'schema' must be 1", true},
+      {R"({"type":"evaluate","id":1})", "missing_field", "'genomes' is required", true},
+      {R"({"type":"evaluate","id":1,"genomes":{}})", "wrong_type", "'genomes' must be an array", true},
+      {R"({"type":"evaluate","id":1,"genomes":[]})", "out_of_range", "'genomes' is empty", true},
+      {R"({"type":"evaluate","id":1,"genomes":[5]})", "wrong_type", "'genomes[0]' must be an array", true},
+      {R"({"type":"evaluate","id":1,"genomes":[[1,1,1]]})", "bad_genome", "'genomes[0]' has 3 genes", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(,[1,1,1,1,"x",1,1]]})", "wrong_type",
+       "'genomes[1][4] (S5)' must be a number, got a string", true},
+      {R"({"type":"evaluate","id":1,"genomes":[[1,1,1,1,1,1,3]]})", "out_of_range",
+       "'genomes[0][6] (S7)' = 3 is outside [h_min, h_max] = [1, 2.5]", true},
+      {R"({"type":"evaluate","id":1,"genomes":[[1,1,1,1,1,1,0.5]]})", "out_of_range", "(S7)' = 0.5 is outside", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"extra":1})", "unknown_field", "unknown field 'extra'", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":[]})", "wrong_type", "'settings' must be an object", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"speed":1}})", "unknown_field",
+       "unknown field 'settings.speed'", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"seconds":0}})", "out_of_range",
+       "'settings.seconds' = 0 is outside (0, 600]", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"seconds":"9"}})", "wrong_type",
+       "'settings.seconds' must be a number, got a string", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"sls":"on"}})", "wrong_type",
+       "'settings.sls' must be true or false", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"seed":-1}})", "out_of_range",
+       "'settings.seed' must be in [0, 2147483647]", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"seed":1.5}})", "wrong_type",
+       "'settings.seed' must be an integer", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"v_target":-0.1}})", "out_of_range",
+       "'settings.v_target' = -0.1 is outside [0, 10]", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"epsilon":[1,2]}})", "wrong_type",
+       "'settings.epsilon' must be an array of 3 numbers", true},
+      {R"({"type":"evaluate","id":1,"genomes":[)" + kGenome + R"(],"settings":{"epsilon":[1,-2,3]}})", "out_of_range",
+       "'settings.epsilon[1]' = -2 is outside", true},
+      {R"({"type":"shutdown","id":1,"in_flight":"later"})", "out_of_range", "'in_flight' must be", true},
+  };
+  for (const Case& c : cases) {
+    INFO(c.line);
+    const ProtocolError e = error_of(c.line);
+    CHECK(e.code == c.code);
+    CHECK_THAT(e.message, Catch::Contains(c.says));
+    CHECK(e.id.is_null() != c.has_id);
+    CHECK_NOTHROW(eros::evaluator::error_response(e).dump());
+  }
+}
+
+TEST_CASE("protocol: a batch over the limit is refused before anything runs") {
+  RequestLimits limits;
+  limits.max_batch = 2;
+  std::string genomes = kGenome + "," + kGenome + "," + kGenome;
+  const ProtocolError e = error_of(R"({"type":"evaluate","id":"b","genomes":[)" + genomes + "]}", limits);
+  CHECK(e.code == "batch_too_large");
+  CHECK_THAT(e.message, Catch::Contains("3 genomes; the limit is 2"));
+  CHECK(e.id == "b");
+}
+
+TEST_CASE("protocol: invalid UTF-8 quoted in an error still gives a valid JSON line") {
+  const ProtocolError e = error_of("{\"type\":\xff\xfe}");
+  CHECK(e.code == "invalid_json");
+  const std::string line = eros::evaluator::error_response(e).dump();
+  CHECK(nlohmann::json::parse(line)["code"] == "invalid_json");
+}
