@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <sstream>
 
@@ -37,12 +38,27 @@ int eval_command(int argc, char** argv) {
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
       ("sls", "Stability learning system: on or off (default off; docs/sls.md)", cxxopts::value<std::string>())
       ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
-      ("settings", "Episode settings to override: a JSON object, inline or @FILE (see docs/controller.md)",
-       cxxopts::value<std::string>());
+      ("settings", "Episode settings to override: a JSON object, inline or @FILE (docs/settings.md lists them)",
+       cxxopts::value<std::string>())
+      ("list-settings", "Print every episode setting (path, kind, default, meaning) as JSON lines, or with "
+       "--list-settings=markdown the table of docs/settings.md, and exit",
+       cxxopts::value<std::string>()->implicit_value("json"));
   add_model_options(options);
   add_physics_options(options, evaluator::EpisodeSettings{}.world);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
+  if (args.count("list-settings")) {
+    const std::string format = string_option(args, "list-settings");
+    if (format == "markdown") {
+      std::cout << evaluator::settings_table_markdown() << std::flush;
+    } else if (format == "json") {
+      for (const evaluator::SettingsEntry& e : evaluator::settings_list())
+        print_json_line({{"path", e.path}, {"kind", e.kind}, {"default", nlohmann::json::parse(e.value)}, {"doc", e.doc}});
+    } else {
+      throw UsageError("--list-settings: expected 'json' or 'markdown', got '" + format + "'");
+    }
+    return 0;
+  }
 
   evaluator::EpisodeSettings settings;
   settings.seconds = number_option(args, "seconds");

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's names for the EROS joints and their numbers in Table 1 (READING.md §2).
+// The paper's names for the EROS joints and their numbers in Table 1 (docs/paper.md §2).
 
 #include <optional>
 #include <string>

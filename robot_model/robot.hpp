@@ -30,7 +30,7 @@ std::string to_string(ServoSettings::Mode mode);
 /// Returns an empty string when usable, else what is wrong.
 std::string validate(const ServoSettings& settings);
 
-/// Everything the robot senses, in SI units (READING.md §1).
+/// Everything the robot senses, in SI units (docs/paper.md §1).
 struct SensorReadings {
   std::array<double, 8> sole_force_n{};  ///< normal force per sole corner, Sp_1..Sp_8 order
   double torso_pitch_rad = 0;   ///< rotation about the lateral axis; > 0 leaning forward

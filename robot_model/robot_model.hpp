@@ -47,7 +47,7 @@ struct Joint {
   std::optional<int> table1_index;
 };
 
-/// One ground-reaction point sensor at a sole corner (READING.md §2).
+/// One ground-reaction point sensor at a sole corner (docs/paper.md §2).
 struct SoleSensor {
   std::string name;        ///< e.g. "left_front_left"
   std::string paper_name;  ///< "Sp_1" .. "Sp_8"

@@ -31,7 +31,8 @@ namespace eros::evaluator {
 
 struct EpisodeSettings {
   double seconds = 9.0;  ///< the paper's episode length (s)
-  /// 2 ms: halving it changes the default walk's distance by 2.4 % (docs/controller.md).
+  /// 2 ms, the coarsest step that keeps the gait: halving it changes the default walk's
+  /// distance by 4.2 % (1.530 → 1.594 m; docs/controller.md, results/walk_checks.md).
   engine::WorldSettings world{.time_step_s = 0.002};
   robot_model::ServoSettings servos;
   cpg::WalkingDesign walking;

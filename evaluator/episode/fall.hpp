@@ -1,5 +1,5 @@
 #pragma once
-// When a robot counts as fallen (READING.md §4 asks for a definition).
+// When a robot counts as fallen (the paper has none; docs/paper.md §4).
 
 #include <cmath>
 #include <string>

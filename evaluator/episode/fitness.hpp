@@ -2,7 +2,7 @@
 // The paper's fitness (Sect. 3.2, Eqs. 5–10), minimised:
 //   f = ε1·σ̄_pitch + ε2·σ̄_roll + ε3·v̄′  (+ ε4·heading change, weight 0 by default)
 // with σ̄ the mean |tilt| (Eqs. 5, 7, 8), v̄ the mean forward speed (Eq. 9) and
-// v̄′ = max(0, v_target − v̄) the speed not reached (READING.md §4).
+// v̄′ = max(0, v_target − v̄) the speed not reached (docs/paper.md §4).
 
 #include <string>
 

@@ -1,143 +1,152 @@
 #include "evaluator/episode/settings_json.hpp"
 
-#include <functional>
-#include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
+
+#include "evaluator/episode/settings_fields.hpp"
 
 namespace eros::evaluator {
 namespace {
 
-// Every overridable number, by its JSON path ("section.field"), bound to its place.
-std::map<std::string, double*> numeric_fields(EpisodeSettings& s) {
-  cpg::WalkingDesign& w = s.walking;
-  return {
-      {"seconds", &s.seconds},
-      {"world.time_step_s", &s.world.time_step_s},
-      {"world.gravity_mps2", &s.world.gravity_mps2},
-      {"world.ground_friction", &s.world.ground_friction},
-      {"servos.motor_gain_per_s", &s.servos.motor_gain_per_s},
-      {"servos.pd_kp_nm_per_rad", &s.servos.pd_kp_nm_per_rad},
-      {"servos.pd_kd_nms_per_rad", &s.servos.pd_kd_nms_per_rad},
-      {"walking.tau_s", &w.oscillator.tau_s},
-      {"walking.tau_adapt_s", &w.oscillator.tau_adapt_s},
-      {"walking.adaptation_gain", &w.oscillator.adaptation_gain},
-      {"walking.tonic_input", &w.oscillator.tonic_input},
-      {"walking.hip_pitch_posture_rad", &w.hip_pitch_posture_rad},
-      {"walking.hip_pitch_gain", &w.hip_pitch_gain},
-      {"walking.knee_posture_rad", &w.knee_posture_rad},
-      {"walking.knee_gain", &w.knee_gain},
-      {"walking.hip_roll_gain", &w.hip_roll_gain},
-      {"walking.ankle_roll_gain", &w.ankle_roll_gain},
-      {"walking.ankle_pitch_cpg_gain", &w.ankle_pitch_cpg_gain},
-      {"walking.ankle_pitch_cpg_offset", &w.ankle_pitch_cpg_offset},
-      {"walking.shoulder_pitch_gain", &w.shoulder_pitch_gain},
-      {"walking.shoulder_roll_posture_rad", &w.shoulder_roll_posture_rad},
-      {"walking.shoulder_roll_gain", &w.shoulder_roll_gain},
-      {"walking.elbow_rad", &w.elbow_rad},
-      {"walking.hip_pitch_per_torso_pitch", &w.hip_pitch_per_torso_pitch},
-      {"walking.hip_pitch_per_torso_pitch_rate", &w.hip_pitch_per_torso_pitch_rate},
-      {"walking.pitch_rate_filter_s", &w.pitch_rate_filter_s},
-      {"walking.hip_roll_per_torso_roll", &w.hip_roll_per_torso_roll},
-      {"walking.hip_yaw_per_torso_yaw", &w.hip_yaw_per_torso_yaw},
-      {"walking.ramp_start_s", &w.ramp_start_s},
-      {"walking.ramp_end_s", &w.ramp_end_s},
-      {"fitness.target_velocity_mps", &s.fitness.target_velocity_mps},
-      {"fitness.epsilon_pitch", &s.fitness.weights.tilt_pitch},
-      {"fitness.epsilon_roll", &s.fitness.weights.tilt_roll},
-      {"fitness.epsilon_velocity", &s.fitness.weights.velocity},
-      {"fitness.epsilon_heading", &s.fitness.weights.heading_change},
-      {"fall.min_torso_height_fraction", &s.fall.min_torso_height_fraction},
-      {"fall.max_tilt_rad", &s.fall.max_tilt_rad},
-      {"genes.min", &s.genes.min},
-      {"genes.max", &s.genes.max},
-      {"sls.tilt_scale_rad", &s.sls.tilt_scale_rad},
-      {"sls.rate_scale_rad_s", &s.sls.rate_scale_rad_s},
-      {"sls.sole_scale_n", &s.sls.sole_scale_n},
-      {"sls.input_clip", &s.sls.input_clip},
-      {"sls.rate_filter_s", &s.sls.rate_filter_s},
-      {"sls.pitch_tilt_gain_rad", &s.sls.pitch_tilt_gain_rad},
-      {"sls.roll_tilt_gain_rad", &s.sls.roll_tilt_gain_rad},
-      {"sls.pitch_rate_gain_rad", &s.sls.pitch_rate_gain_rad},
-      {"sls.roll_rate_gain_rad", &s.sls.roll_rate_gain_rad},
-      {"sls.sole_gain_rad", &s.sls.sole_gain_rad},
-      {"sls.learning_period_s", &s.sls.learning_period_s},
-      {"sls.eta_w", &s.sls.eta_w},
-      {"sls.eta_v", &s.sls.eta_v},
-      {"sls.eta_u", &s.sls.eta_u},
-      {"sls.initial_weight_range", &s.sls.initial_weight_range},
-      {"disturbance.push_force_n", &s.disturbance.push_force_n},
-      {"disturbance.push_duration_s", &s.disturbance.push_duration_s},
-      {"disturbance.push_start_s", &s.disturbance.push_start_s},
-      {"disturbance.tilt_noise_rad", &s.disturbance.tilt_noise_rad},
-      {"disturbance.rate_noise_rad_s", &s.disturbance.rate_noise_rad_s},
-      {"disturbance.sole_noise_n", &s.disturbance.sole_noise_n},
-  };
+using Json = nlohmann::json;
+
+Json value_of(double v) { return v; }
+Json value_of(int v) { return v; }
+Json value_of(bool v) { return v; }
+Json value_of(robot_model::ServoSettings::Mode v) { return robot_model::to_string(v); }
+
+const char* kind_of(double) { return "number"; }
+const char* kind_of(int) { return "integer"; }
+const char* kind_of(bool) { return "boolean"; }
+const char* kind_of(robot_model::ServoSettings::Mode) { return "text"; }
+
+void assign(const std::string& path, const Json& value, double& field) {
+  if (!value.is_number()) throw std::invalid_argument("settings field '" + path + "' must be a number");
+  field = value.get<double>();
 }
 
-std::map<std::string, int*> integer_fields(EpisodeSettings& s) {
-  return {{"world.solver_iterations", &s.world.solver_iterations},
-          {"physics_steps_per_control_tick", &s.physics_steps_per_control_tick},
-          {"sls.seed", &s.sls.seed},
-          {"disturbance.seed", &s.disturbance.seed},
-          {"disturbance.push_count", &s.disturbance.push_count}};
+void assign(const std::string& path, const Json& value, int& field) {
+  if (!value.is_number_integer()) throw std::invalid_argument("settings field '" + path + "' must be an integer");
+  if (value.get<long long>() < -1000000000LL || value.get<long long>() > 1000000000LL)
+    throw std::invalid_argument("settings field '" + path + "' is out of range");
+  field = value.get<int>();
 }
 
-std::map<std::string, bool*> boolean_fields(EpisodeSettings& s) { return {{"sls.enabled", &s.sls.enabled}}; }
+void assign(const std::string& path, const Json& value, bool& field) {
+  if (!value.is_boolean()) throw std::invalid_argument("settings field '" + path + "' must be true or false");
+  field = value.get<bool>();
+}
+
+void assign(const std::string& path, const Json& value, robot_model::ServoSettings::Mode& field) {
+  if (value == "motor")
+    field = robot_model::ServoSettings::Mode::motor;
+  else if (value == "pd")
+    field = robot_model::ServoSettings::Mode::pd;
+  else
+    throw std::invalid_argument("settings field '" + path + "' must be \"motor\" or \"pd\"");
+}
+
+// Writes every field of a registry into one JSON object.
+struct Writer {
+  Json& out;
+  template <class T>
+  void operator()(const char* name, T& field, const char*) {
+    out[name] = value_of(field);
+  }
+  template <class S>
+  void section(const char* name, S& sub) {
+    Json object = Json::object();
+    fields(sub, Writer{object});
+    out[name] = std::move(object);
+  }
+  template <class S>
+  void inline_fields(S& sub) {
+    fields(sub, *this);
+  }
+};
+
+// Reads the fields present in one JSON object; afterwards every key it did not know is
+// an unknown field.
+struct Reader {
+  const Json& in;
+  std::string prefix;  ///< "" at the top, "world." in a section
+  std::set<std::string> known = {};
+
+  template <class T>
+  void operator()(const char* name, T& field, const char*) {
+    known.insert(name);
+    if (const auto it = in.find(name); it != in.end()) assign(prefix + name, *it, field);
+  }
+  template <class S>
+  void section(const char* name, S& sub) {
+    known.insert(name);
+    const auto it = in.find(name);
+    if (it == in.end()) return;
+    if (!it->is_object()) throw std::invalid_argument("settings field '" + prefix + name + "' must be an object");
+    Reader reader{*it, prefix + name + "."};
+    fields(sub, reader);
+    reader.refuse_unknown();
+  }
+  template <class S>
+  void inline_fields(S& sub) {
+    fields(sub, *this);
+  }
+  void refuse_unknown() const {
+    for (const auto& [key, value] : in.items())
+      if (!known.count(key)) throw std::invalid_argument("unknown settings field '" + prefix + key + "'");
+  }
+};
+
+// Lists every field with its path.
+struct Lister {
+  std::vector<SettingsEntry>& out;
+  std::string prefix;
+  template <class T>
+  void operator()(const char* name, T& field, const char* doc) {
+    out.push_back({prefix + name, kind_of(field), value_of(field).dump(), doc});
+  }
+  template <class S>
+  void section(const char* name, S& sub) {
+    fields(sub, Lister{out, prefix + name + "."});
+  }
+  template <class S>
+  void inline_fields(S& sub) {
+    fields(sub, *this);
+  }
+};
 
 }  // namespace
 
-nlohmann::json to_json(const EpisodeSettings& settings) {
-  EpisodeSettings copy = settings;
-  nlohmann::json out = nlohmann::json::object();
-  auto put = [&](const std::string& path, nlohmann::json value) {
-    const auto dot = path.find('.');
-    if (dot == std::string::npos)
-      out[path] = value;
-    else
-      out[path.substr(0, dot)][path.substr(dot + 1)] = value;
-  };
-  for (const auto& [path, field] : numeric_fields(copy)) put(path, *field);
-  for (const auto& [path, field] : integer_fields(copy)) put(path, *field);
-  for (const auto& [path, field] : boolean_fields(copy)) put(path, *field);
-  put("servos.mode", robot_model::to_string(settings.servos.mode));
+Json to_json(const EpisodeSettings& settings) {
+  EpisodeSettings copy = settings;  // the registry binds to mutable fields
+  Json out = Json::object();
+  fields(copy, Writer{out});
   return out;
 }
 
-void apply_overrides(EpisodeSettings& settings, const nlohmann::json& overrides) {
+void apply_overrides(EpisodeSettings& settings, const Json& overrides) {
   if (!overrides.is_object()) throw std::invalid_argument("settings must be a JSON object");
-  const auto numbers = numeric_fields(settings);
-  const auto integers = integer_fields(settings);
-  const auto booleans = boolean_fields(settings);
-  std::function<void(const nlohmann::json&, const std::string&)> visit = [&](const nlohmann::json& node,
-                                                                             const std::string& prefix) {
-    for (const auto& [key, value] : node.items()) {
-      const std::string path = prefix.empty() ? key : prefix + "." + key;
-      if (value.is_object() && prefix.empty()) {
-        visit(value, path);
-      } else if (path == "servos.mode") {
-        if (value == "motor")
-          settings.servos.mode = robot_model::ServoSettings::Mode::motor;
-        else if (value == "pd")
-          settings.servos.mode = robot_model::ServoSettings::Mode::pd;
-        else
-          throw std::invalid_argument("settings field 'servos.mode' must be \"motor\" or \"pd\"");
-      } else if (const auto n = numbers.find(path); n != numbers.end()) {
-        if (!value.is_number()) throw std::invalid_argument("settings field '" + path + "' must be a number");
-        *n->second = value.get<double>();
-      } else if (const auto i = integers.find(path); i != integers.end()) {
-        if (!value.is_number_integer()) throw std::invalid_argument("settings field '" + path + "' must be an integer");
-        if (value.get<long long>() < -1000000000LL || value.get<long long>() > 1000000000LL)
-          throw std::invalid_argument("settings field '" + path + "' is out of range");
-        *i->second = value.get<int>();
-      } else if (const auto b = booleans.find(path); b != booleans.end()) {
-        if (!value.is_boolean()) throw std::invalid_argument("settings field '" + path + "' must be true or false");
-        *b->second = value.get<bool>();
-      } else {
-        throw std::invalid_argument("unknown settings field '" + path + "'");
-      }
-    }
-  };
-  visit(overrides, "");
+  // Applied to a copy: a bad field leaves `settings` as it was.
+  EpisodeSettings updated = settings;
+  Reader reader{overrides, ""};
+  fields(updated, reader);
+  reader.refuse_unknown();
+  settings = updated;
+}
+
+std::vector<SettingsEntry> settings_list(const EpisodeSettings& defaults) {
+  EpisodeSettings copy = defaults;
+  std::vector<SettingsEntry> out;
+  fields(copy, Lister{out, ""});
+  return out;
+}
+
+std::string settings_table_markdown() {
+  std::ostringstream out;
+  out << "| field | kind | default | meaning |\n|---|---|---|---|\n";
+  for (const SettingsEntry& e : settings_list()) out << "| `" << e.path << "` | " << e.kind << " | `" << e.value << "` | " << e.doc << " |\n";
+  return out.str();
 }
 
 }  // namespace eros::evaluator

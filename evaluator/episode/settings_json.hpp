@@ -1,7 +1,11 @@
 #pragma once
-// Episode settings to and from JSON objects: the fixed walking design, servos and
-// physics as named fields, so that a user (or a sweep) can override any of them. Unknown
-// fields are rejected with their name.
+// Episode settings to and from JSON objects, driven by the field registry
+// (settings_fields.hpp): the fixed walking design, servos and physics as named fields, so
+// that a user (or a sweep) can override any of them. Unknown fields are rejected with their
+// name.
+
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -13,5 +17,16 @@ nlohmann::json to_json(const EpisodeSettings& settings);
 /// Applies the fields present in `overrides` on top of `settings`. Throws
 /// std::invalid_argument naming an unknown field or a value of the wrong type.
 void apply_overrides(EpisodeSettings& settings, const nlohmann::json& overrides);
+
+/// One line of the settings list: a field's JSON path, its kind, its default and meaning.
+struct SettingsEntry {
+  std::string path;   ///< "world.time_step_s"
+  std::string kind;   ///< number, integer, boolean or text
+  std::string value;  ///< the default, as JSON
+  std::string doc;
+};
+std::vector<SettingsEntry> settings_list(const EpisodeSettings& defaults = {});
+/// The list as the Markdown table of docs/settings.md.
+std::string settings_table_markdown();
 
 }  // namespace eros::evaluator

@@ -264,6 +264,8 @@ void Server::handle(Session& session, const std::string& line) {
     try {
       const EpisodeSettings episode = episode_for(evaluate.overrides);
       why = validate(episode);
+      if (why.empty() && episode.seconds > settings_.limits.max_seconds)
+        why = "seconds must be at most the server's max_seconds (" + std::to_string(settings_.limits.max_seconds) + ")";
       for (std::size_t g = 0; g < evaluate.genomes.size() && why.empty(); ++g)
         if (const std::string bad = WalkingProblem(episode.genes).check(evaluate.genomes[g]); !bad.empty())
           why = "genomes[" + std::to_string(g) + "]: " + bad;

@@ -1,6 +1,6 @@
 #pragma once
 // The Matsuoka neural-oscillator network of the EROS gait (Sect. 3.1, Eqs. 1–4), as
-// read in NETWORK.md §2–§4: 28 neurons, an extensor/flexor pair for each of the 14
+// read in docs/paper.md §N2–§N4: 28 neurons, an extensor/flexor pair for each of the 14
 // joints of Table 1, 62 inhibitory links in seven weight groups S1–S7.
 // The network is data (built once, shared read-only); its state belongs to an episode.
 
@@ -25,8 +25,8 @@ constexpr int extensor(int n) { return 2 * (n - 1); }
 constexpr int flexor(int n) { return 2 * (n - 1) + 1; }
 
 struct MatsuokaParameters {
-  double tau_s = 0.12;           ///< τ, membrane time constant (NETWORK.md §2: 0.24; §13 halves it)
-  double tau_adapt_s = 0.30;     ///< τ′, adaptation time constant (§2: 0.60; §13 halves it)
+  double tau_s = 0.12;           ///< τ, membrane time constant (docs/paper.md §N2: 0.24; §N13 halves it)
+  double tau_adapt_s = 0.30;     ///< τ′, adaptation time constant (§N2: 0.60; §N13 halves it)
   double adaptation_gain = 2.5;  ///< b
   double tonic_input = 1.0;      ///< x0, the same for every neuron
 };
@@ -41,7 +41,7 @@ struct Synapse {
 
 class MatsuokaNetwork {
  public:
-  /// The 62-link network of NETWORK.md §4.
+  /// The 62-link network of docs/paper.md §N4.
   static MatsuokaNetwork eros(const MatsuokaParameters& parameters);
   /// Any network (tests: a single pair). Throws std::invalid_argument on bad indices.
   MatsuokaNetwork(int neurons, std::vector<Synapse> synapses, const MatsuokaParameters& parameters);

@@ -2,7 +2,7 @@
 // Table 1 of the paper: which sensor feeds which joint in Eq. (11), with sign α ∈ {−1, 0, 1}.
 //   θ_n = Θ_n + Σ_i Sa_i q_3,i α^n_3,i + Σ_i St_i q_2,i α^n_2,i + Σ_i Sp_i q_1,i α^n_1,i   (11)
 // Rows are the 12 sensor channels in Table 2's order (St_1, St_2, Sa_1, Sa_2, Sp_1..Sp_8),
-// columns the joints n = 1..14 (READING.md §2). The gains q come from the SLS (rnn/).
+// columns the joints n = 1..14 (docs/paper.md §2). The gains q come from the SLS (the episode).
 
 #include <array>
 

@@ -6,7 +6,7 @@
 
 namespace eros::cpg {
 namespace {
-// Table 1 numbering (READING.md §2): 1/3 hip-x R/L, 2/4 knee R/L, 5/6 hip-y R/L,
+// Table 1 numbering (docs/paper.md §2): 1/3 hip-x R/L, 2/4 knee R/L, 5/6 hip-y R/L,
 // 7/8 ankle-x R/L, 9/10 ankle-y R/L, 11/14 hand-y R/L, 12/13 hand-x R/L.
 constexpr int kHipPitchR = 1, kKneeR = 2, kHipPitchL = 3, kKneeL = 4, kHipRollR = 5, kHipRollL = 6;
 constexpr int kAnklePitchR = 7, kAnklePitchL = 8, kAnkleRollR = 9, kAnkleRollL = 10;

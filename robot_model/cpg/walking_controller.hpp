@@ -15,7 +15,7 @@ namespace eros::cpg {
 /// Fixed design: everything about the walk that the genome (S1–S7) does not set.
 struct WalkingDesign {
   MatsuokaParameters oscillator;
-  // Output mapping, joint = posture + sign·gain·Θ (NETWORK.md §5, rescaled as in §13).
+  // Output mapping, joint = posture + sign·gain·Θ (docs/paper.md §N5, rescaled as in §N13).
   double hip_pitch_posture_rad = 0.50, hip_pitch_gain = -0.28;   ///< sign −1 walks forward
   double knee_posture_rad = -1.00, knee_gain = 0.128;
   double hip_roll_gain = 0.132;                                  ///< lateral sway

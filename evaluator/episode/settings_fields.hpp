@@ -1,0 +1,141 @@
+#pragma once
+// The field registry of the episode settings: every field of every settings struct, once,
+// with its JSON name and what it means (unit first). The JSON of the settings (to_json,
+// overrides), the settings list of docs/settings.md and the round-trip test all derive
+// from these functions (MuJoCo's mjxmacro.h is the model), so a field cannot be in the
+// struct and missing from the JSON.
+//
+// A registry calls, once for each member of its struct and in member order:
+//   visit(name, field, doc)  a number, an integer, a boolean or an enumeration;
+//   visit.section(name, sub) a nested struct written as its own JSON object;
+//   visit.inline_fields(sub) a nested struct whose fields sit beside the parent's.
+// Only the top level of an EpisodeSettings has sections ("world.time_step_s").
+
+#include "evaluator/episode/episode.hpp"
+
+namespace eros::evaluator {
+
+template <class V>
+void fields(engine::WorldSettings& s, V&& visit) {
+  visit("time_step_s", s.time_step_s, "s: fixed physics step");
+  visit("solver_iterations", s.solver_iterations, "sequential-impulse iterations per step");
+  visit("gravity_mps2", s.gravity_mps2, "m/s²: gravity, pointing to −z");
+  visit("ground_friction", s.ground_friction, "ground friction coefficient (a contact's is the product with the body's)");
+  visit("collision_pool_size", s.collision_pool_size, "persistent-manifold and algorithm pool size of a world");
+}
+
+template <class V>
+void fields(robot_model::ServoSettings& s, V&& visit) {
+  visit("mode", s.mode, "\"motor\" (implicit velocity motors) or \"pd\" (explicit torques)");
+  visit("motor_gain_per_s", s.motor_gain_per_s, "1/s: motor joint speed per rad of position error");
+  visit("pd_kp_nm_per_rad", s.pd_kp_nm_per_rad, "N·m/rad: pd stiffness");
+  visit("pd_kd_nms_per_rad", s.pd_kd_nms_per_rad, "N·m·s/rad: pd damping");
+}
+
+template <class V>
+void fields(cpg::MatsuokaParameters& s, V&& visit) {
+  visit("tau_s", s.tau_s, "s: τ, membrane time constant (Eq. 1)");
+  visit("tau_adapt_s", s.tau_adapt_s, "s: τ′, adaptation time constant (Eq. 2)");
+  visit("adaptation_gain", s.adaptation_gain, "b, adaptation gain (Eq. 1)");
+  visit("tonic_input", s.tonic_input, "x₀, tonic input of every neuron (Eq. 1)");
+}
+
+template <class V>
+void fields(cpg::WalkingDesign& s, V&& visit) {
+  visit.inline_fields(s.oscillator);
+  visit("hip_pitch_posture_rad", s.hip_pitch_posture_rad, "rad: hip pitch posture");
+  visit("hip_pitch_gain", s.hip_pitch_gain, "rad per unit Θ: hip pitch (sign −1 walks forward)");
+  visit("knee_posture_rad", s.knee_posture_rad, "rad: knee posture");
+  visit("knee_gain", s.knee_gain, "rad per unit Θ: knee");
+  visit("hip_roll_gain", s.hip_roll_gain, "rad per unit Θ: hip roll (lateral sway)");
+  visit("ankle_roll_gain", s.ankle_roll_gain, "rad per unit Θ: ankle roll (opposite to the hip: sole level)");
+  visit("ankle_pitch_cpg_gain", s.ankle_pitch_cpg_gain, "rad per unit Θ: CPG part of the ankle pitch");
+  visit("ankle_pitch_cpg_offset", s.ankle_pitch_cpg_offset, "rad: offset of that CPG part");
+  visit("shoulder_pitch_gain", s.shoulder_pitch_gain, "rad per unit Θ: shoulder pitch");
+  visit("shoulder_roll_posture_rad", s.shoulder_roll_posture_rad, "rad: shoulder roll posture (arms out, mirrored)");
+  visit("shoulder_roll_gain", s.shoulder_roll_gain, "rad per unit Θ: shoulder roll");
+  visit("elbow_rad", s.elbow_rad, "rad: elbows, held");
+  visit("hip_pitch_per_torso_pitch", s.hip_pitch_per_torso_pitch, "rad/rad: fixed feedback of torso pitch into both hips");
+  visit("hip_pitch_per_torso_pitch_rate", s.hip_pitch_per_torso_pitch_rate, "rad per rad/s: of the pitch rate");
+  visit("pitch_rate_filter_s", s.pitch_rate_filter_s, "s: low-pass on that gyro signal (0: none)");
+  visit("hip_roll_per_torso_roll", s.hip_roll_per_torso_roll, "rad/rad: fixed feedback of torso roll into both hips");
+  visit("hip_yaw_per_torso_yaw", s.hip_yaw_per_torso_yaw, "rad/rad: heading hold in both hips");
+  visit("ramp_start_s", s.ramp_start_s, "s: the oscillation's cosine ramp starts");
+  visit("ramp_end_s", s.ramp_end_s, "s: and ends");
+}
+
+template <class V>
+void fields(FitnessWeights& s, V&& visit) {
+  visit("epsilon_pitch", s.tilt_pitch, "ε1: weight of the mean |pitch| (Eq. 10)");
+  visit("epsilon_roll", s.tilt_roll, "ε2: weight of the mean |roll| (Eq. 10)");
+  visit("epsilon_velocity", s.velocity, "ε3: weight of the speed shortfall (Eq. 10)");
+  visit("epsilon_heading", s.heading_change, "ε4: weight of the mean |yaw rate| (0: the paper's f)");
+}
+
+template <class V>
+void fields(FitnessSettings& s, V&& visit) {
+  visit.inline_fields(s.weights);
+  visit("target_velocity_mps", s.target_velocity_mps, "m/s: v_target of the shortfall max(0, v_target − v̄)");
+}
+
+template <class V>
+void fields(FallCriteria& s, V&& visit) {
+  visit("min_torso_height_fraction", s.min_torso_height_fraction, "fallen below this fraction of the start height");
+  visit("max_tilt_rad", s.max_tilt_rad, "rad: fallen beyond this |pitch| or |roll|");
+}
+
+template <class V>
+void fields(GeneRange& s, V&& visit) {
+  visit("min", s.min, "h_min: lower bound of every gene S1..S7");
+  visit("max", s.max, "h_max: upper bound of every gene");
+}
+
+template <class V>
+void fields(StabilitySettings& s, V&& visit) {
+  visit("enabled", s.enabled, "the stability learning system runs (Sect. 4)");
+  visit("tilt_scale_rad", s.tilt_scale_rad, "rad: tilt deviation per unit input");
+  visit("rate_scale_rad_s", s.rate_scale_rad_s, "rad/s: angular-velocity deviation per unit input");
+  visit("sole_scale_n", s.sole_scale_n, "N: sole-force deviation per unit input");
+  visit("input_clip", s.input_clip, "normalised inputs are clipped to ±this");
+  visit("rate_filter_s", s.rate_filter_s, "s: low-pass on the gyro before it enters (0: raw, as the paper)");
+  visit("pitch_tilt_gain_rad", s.pitch_tilt_gain_rad, "rad per unit St_1 at q = 1 (Eq. 11)");
+  visit("roll_tilt_gain_rad", s.roll_tilt_gain_rad, "rad per unit St_2 at q = 1");
+  visit("pitch_rate_gain_rad", s.pitch_rate_gain_rad, "rad per unit Sa_1 at q = 1");
+  visit("roll_rate_gain_rad", s.roll_rate_gain_rad, "rad per unit Sa_2 at q = 1");
+  visit("sole_gain_rad", s.sole_gain_rad, "rad per unit Sp_k at q = 1");
+  visit("learning_period_s", s.learning_period_s, "s: waiting time between learning steps");
+  visit("eta_w", s.eta_w, "learning rate of W (Eq. 16)");
+  visit("eta_v", s.eta_v, "learning rate of V (Eq. 17)");
+  visit("eta_u", s.eta_u, "learning rate of U (Eq. 18)");
+  visit("initial_weight_range", s.initial_weight_range, "initial weights uniform in ±this");
+  visit("seed", s.seed, "of the network's initial weights");
+}
+
+template <class V>
+void fields(DisturbanceSettings& s, V&& visit) {
+  visit("seed", s.seed, "of the push schedule and the noise stream");
+  visit("push_count", s.push_count, "pushes per episode (0: none)");
+  visit("push_force_n", s.push_force_n, "N: horizontal push on the torso's centre of mass");
+  visit("push_duration_s", s.push_duration_s, "s: length of each push");
+  visit("push_start_s", s.push_start_s, "s: pushes start after this");
+  visit("tilt_noise_rad", s.tilt_noise_rad, "rad: standard deviation of the noise on pitch and roll");
+  visit("rate_noise_rad_s", s.rate_noise_rad_s, "rad/s: on the gyro");
+  visit("sole_noise_n", s.sole_noise_n, "N: on each sole force sensor");
+}
+
+template <class V>
+void fields(EpisodeSettings& s, V&& visit) {
+  visit("seconds", s.seconds, "s: episode length");
+  visit.section("world", s.world);
+  visit.section("servos", s.servos);
+  visit.section("walking", s.walking);
+  visit.section("fitness", s.fitness);
+  visit.section("fall", s.fall);
+  visit.section("genes", s.genes);
+  visit.section("sls", s.sls);
+  visit.section("disturbance", s.disturbance);
+  visit("physics_steps_per_control_tick", s.physics_steps_per_control_tick, "physics steps per CPG and controller tick");
+  visit("runaway_speed_mps", s.runaway_speed_mps, "m/s: a faster torso means the simulation diverged");
+}
+
+}  // namespace eros::evaluator
