@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
+#include "robot_model/joint_servo.hpp"
 
 namespace eros::robot_model {
 namespace {
@@ -157,11 +157,8 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
   body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
 
   if (servos_.mode == ServoSettings::Mode::motor) {
-    const double dt = world.settings().time_step_s;
     for (int j = 0; j < n; ++j) {
-      auto motor = std::make_unique<btMultiBodyJointMotor>(body_, j, btScalar(0),
-                                                           static_cast<btScalar>(joints[j].max_torque_nm * dt));
-      motor->setRhsClamp(static_cast<btScalar>(joints[j].max_speed_rad_s));  // the servo's no-load speed
+      auto motor = std::make_unique<JointServo>(body_, j, joints[j].max_torque_nm, joints[j].max_speed_rad_s);
       motors_.push_back(motor.get());
       world.add_constraint(std::move(motor));
     }
@@ -181,13 +178,10 @@ void Robot::set_joint_targets(const std::vector<double>& targets_rad) {
 
 void Robot::apply_servos() {
   const auto& joints = model_.joints();
-  const double dt = world_.settings().time_step_s;
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const int link = static_cast<int>(j);
     if (servos_.mode == ServoSettings::Mode::motor) {
-      // Bullet's motor asks for joint speed kp·error/dt + kd·(0 − speed) + speed; kd = 1 leaves gain·error.
-      motors_[j]->setPositionTarget(static_cast<btScalar>(targets_[j]), static_cast<btScalar>(servos_.motor_gain_per_s * dt));
-      motors_[j]->setVelocityTarget(0, 1);
+      motors_[j]->set_velocity_law(targets_[j], servos_.motor_gain_per_s);
       continue;
     }
     const double angle = body_->getJointPos(link);

@@ -11,9 +11,10 @@
 #include "engine/world.hpp"
 #include "robot_model/robot_model.hpp"
 
-class btMultiBodyJointMotor;
 
 namespace eros::robot_model {
+
+class JointServo;
 
 /// How joint targets become joint torques.
 struct ServoSettings {
@@ -95,7 +96,7 @@ class Robot {
   const RobotModel& model_;
   ServoSettings servos_;
   btMultiBody* body_ = nullptr;
-  std::vector<btMultiBodyJointMotor*> motors_;
+  std::vector<JointServo*> motors_;  ///< motor mode: one servo row per joint
   std::vector<btMultiBodyLinkCollider*> colliders_;       ///< per model link
   std::vector<btMultiBodyLinkCollider*> foot_colliders_;  ///< per sole sensor
   std::vector<double> targets_;
