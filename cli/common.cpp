@@ -39,7 +39,7 @@ void add_physics_options(cxxopts::Options& options, const engine::WorldSettings&
        cxxopts::value<std::string>()->default_value(std::to_string(world.solver_iterations)))
       ("friction", "Ground friction coefficient (contact friction = this x 1.0 of the soles)",
        cxxopts::value<std::string>()->default_value(std::to_string(world.ground_friction)))
-      ("servo", "Joint servos: motor (Bullet joint motors) or pd (explicit PD torques)",
+      ("servo", "Joint servos: motor (velocity servo rows), pd (explicit PD torques) or servo (implicit PD rows)",
        cxxopts::value<std::string>()->default_value("motor"));
 }
 
@@ -87,12 +87,9 @@ engine::WorldSettings world_settings(const cxxopts::ParseResult& args) {
 robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args) {
   robot_model::ServoSettings servos;
   const std::string mode = string_option(args, "servo");
-  if (mode == "motor")
-    servos.mode = robot_model::ServoSettings::Mode::motor;
-  else if (mode == "pd")
-    servos.mode = robot_model::ServoSettings::Mode::pd;
-  else
-    throw UsageError("--servo must be 'motor' or 'pd', got '" + mode + "'");
+  const auto parsed = robot_model::servo_mode_from(mode);
+  if (!parsed) throw UsageError("--servo must be 'motor', 'pd' or 'servo', got '" + mode + "'");
+  servos.mode = *parsed;
   return servos;
 }
 

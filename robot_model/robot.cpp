@@ -67,7 +67,20 @@ btCollisionShape* make_shape(engine::World& world, const Link& link) {
 
 }  // namespace
 
-std::string to_string(ServoSettings::Mode mode) { return mode == ServoSettings::Mode::motor ? "motor" : "pd"; }
+std::string to_string(ServoSettings::Mode mode) {
+  switch (mode) {
+    case ServoSettings::Mode::motor: return "motor";
+    case ServoSettings::Mode::pd: return "pd";
+    case ServoSettings::Mode::servo: return "servo";
+  }
+  return "?";
+}
+
+std::optional<ServoSettings::Mode> servo_mode_from(const std::string& name) {
+  for (const auto mode : {ServoSettings::Mode::motor, ServoSettings::Mode::pd, ServoSettings::Mode::servo})
+    if (name == to_string(mode)) return mode;
+  return std::nullopt;
+}
 
 std::string validate(const ServoSettings& s) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
@@ -77,6 +90,10 @@ std::string validate(const ServoSettings& s) {
     return "pd_kp_nm_per_rad must be positive, got " + std::to_string(s.pd_kp_nm_per_rad);
   if (s.mode == ServoSettings::Mode::pd && !(std::isfinite(s.pd_kd_nms_per_rad) && s.pd_kd_nms_per_rad >= 0))
     return "pd_kd_nms_per_rad must be >= 0, got " + std::to_string(s.pd_kd_nms_per_rad);
+  if (s.mode == ServoSettings::Mode::servo && !(positive(s.servo_kp_nm_per_rad) && s.servo_kp_nm_per_rad <= 1e6))
+    return "servo_kp_nm_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_kp_nm_per_rad);
+  if (s.mode == ServoSettings::Mode::servo && !(positive(s.servo_kd_nms_per_rad) && s.servo_kd_nms_per_rad <= 1e6))
+    return "servo_kd_nms_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_kd_nms_per_rad);
   return {};
 }
 
@@ -156,7 +173,7 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
   body_->forwardKinematics(scratch_q, scratch_v);
   body_->updateCollisionObjectWorldTransforms(scratch_q, scratch_v);
 
-  if (servos_.mode == ServoSettings::Mode::motor) {
+  if (servos_.mode != ServoSettings::Mode::pd) {
     for (int j = 0; j < n; ++j) {
       auto motor = std::make_unique<JointServo>(body_, j, joints[j].max_torque_nm, joints[j].max_speed_rad_s);
       motors_.push_back(motor.get());
@@ -182,6 +199,10 @@ void Robot::apply_servos() {
     const int link = static_cast<int>(j);
     if (servos_.mode == ServoSettings::Mode::motor) {
       motors_[j]->set_velocity_law(targets_[j], servos_.motor_gain_per_s);
+      continue;
+    }
+    if (servos_.mode == ServoSettings::Mode::servo) {
+      motors_[j]->set_pd_law(targets_[j], servos_.servo_kp_nm_per_rad, servos_.servo_kd_nms_per_rad);
       continue;
     }
     const double angle = body_->getJointPos(link);

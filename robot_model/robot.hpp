@@ -3,6 +3,7 @@
 // The Robot is a view on Bullet objects the World owns; it must not outlive its World.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,16 +19,23 @@ class JointServo;
 
 /// How joint targets become joint torques.
 struct ServoSettings {
-  enum class Mode { motor, pd };
-  /// motor: Bullet's implicit velocity motors (a constraint row per joint, stable at any step);
-  /// pd: explicit torques kp·error − kd·velocity (no constraint rows, needs a small step).
+  enum class Mode { motor, pd, servo };
+  /// motor: a velocity servo row per joint, as stiff as the solver's iterations make it;
+  /// pd: explicit torques kp·error − kd·velocity (no constraint rows, needs a small step);
+  /// servo: an implicit PD row per joint (joint_servo.hpp): the compliance of a real
+  ///   position servo, stable at any step and the same whatever the solver iterations.
+  /// All three hold each joint's torque limit and no-load speed (the URDF's effort, velocity).
   Mode mode = Mode::motor;
   double motor_gain_per_s = 30;        ///< motor: commanded joint speed = gain × position error (1/s)
   double pd_kp_nm_per_rad = 20;        ///< pd: stiffness (N·m/rad)
   double pd_kd_nms_per_rad = 0.05;     ///< pd: damping (N·m·s/rad)
+  double servo_kp_nm_per_rad = 20;     ///< servo: stiffness (N·m/rad)
+  double servo_kd_nms_per_rad = 0.7;   ///< servo: damping (N·m·s/rad)
 };
 
 std::string to_string(ServoSettings::Mode mode);
+/// "motor", "pd" or "servo"; nothing for any other name.
+std::optional<ServoSettings::Mode> servo_mode_from(const std::string& name);
 /// Returns an empty string when usable, else what is wrong.
 std::string validate(const ServoSettings& settings);
 

@@ -26,10 +26,12 @@ void fields(engine::WorldSettings& s, V&& visit) {
 
 template <class V>
 void fields(robot_model::ServoSettings& s, V&& visit) {
-  visit("mode", s.mode, "\"motor\" (implicit velocity motors) or \"pd\" (explicit torques)");
+  visit("mode", s.mode, "\"motor\" (velocity servo rows), \"pd\" (explicit torques) or \"servo\" (implicit PD rows)");
   visit("motor_gain_per_s", s.motor_gain_per_s, "1/s: motor joint speed per rad of position error");
   visit("pd_kp_nm_per_rad", s.pd_kp_nm_per_rad, "N·m/rad: pd stiffness");
   visit("pd_kd_nms_per_rad", s.pd_kd_nms_per_rad, "N·m·s/rad: pd damping");
+  visit("servo_kp_nm_per_rad", s.servo_kp_nm_per_rad, "N·m/rad: servo stiffness");
+  visit("servo_kd_nms_per_rad", s.servo_kd_nms_per_rad, "N·m·s/rad: servo damping");
 }
 
 template <class V>

@@ -39,12 +39,9 @@ void assign(const std::string& path, const Json& value, bool& field) {
 }
 
 void assign(const std::string& path, const Json& value, robot_model::ServoSettings::Mode& field) {
-  if (value == "motor")
-    field = robot_model::ServoSettings::Mode::motor;
-  else if (value == "pd")
-    field = robot_model::ServoSettings::Mode::pd;
-  else
-    throw std::invalid_argument("settings field '" + path + "' must be \"motor\" or \"pd\"");
+  const auto mode = value.is_string() ? robot_model::servo_mode_from(value.get<std::string>()) : std::nullopt;
+  if (!mode) throw std::invalid_argument("settings field '" + path + "' must be \"motor\", \"pd\" or \"servo\"");
+  field = *mode;
 }
 
 // Writes every field of a registry into one JSON object.
