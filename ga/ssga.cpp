@@ -32,7 +32,9 @@ nlohmann::json to_json(const GaSettings& s) {
 GaSettings ga_settings_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw std::invalid_argument("ga settings must be a JSON object");
   GaSettings s;
-  for (const auto& [key, value] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();  // plain references: lambdas may not capture structured bindings (C++20, clang)
+    const nlohmann::json& value = item.value();
     auto number = [&]() {
       if (!value.is_number()) throw std::invalid_argument("ga field '" + key + "' must be a number");
       return value.get<double>();
