@@ -10,7 +10,6 @@
 #include "evaluator/episode/result_json.hpp"
 #include "evaluator/episode/trace.hpp"
 #include "evaluator/episode/settings_json.hpp"
-#include "robot_model/cpg/cpg_analysis.hpp"
 
 namespace eros::cli {
 namespace {
@@ -91,12 +90,7 @@ int eval_command(int argc, char** argv) {
   const evaluator::EpisodeResult r = evaluator::run_episode(episode, genome, trace);
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json out = evaluator::result_fields(r);
-  // The CPG alone, without the body: does this genome make it oscillate?
-  const cpg::CpgOscillation cpg = cpg::analyse_cpg(
-      episode.network(), episode.problem().synapse_weights(genome), 12.0, settings.world.time_step_s);
-  out["cpg"] = {{"oscillates", cpg.oscillates},
-                {"frequency_hz", cpg.frequency_hz},
-                {"min_amplitude", cpg.min_amplitude}};
+  out["cpg"] = evaluator::cpg_fields(episode, genome);
   out["wall_ms"] = wall_ms;
   print_json_line(out);
   return 0;

@@ -6,6 +6,7 @@
 #   scripts/bench.sh [ROUNDS] [OUT]
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+eros_usage "$0" "$@"
 rounds="${1:-5}"
 out="${2:-$EROS_ROOT/results/bench-precision.jsonl}"
 eros_install_packages

@@ -1,13 +1,23 @@
 #!/usr/bin/python3
 """Medians over runs of `eros bench` JSON lines, per Bullet precision; and the
-float/double ratio of each run pair (runs alternate double, float)."""
-import json
+float/double ratio of each run pair (runs alternate double, float). Prints a Markdown
+table (scripts/bench.sh writes the runs and calls this).
+
+    /usr/bin/python3 scripts/bench_summary.py RUNS.jsonl
+"""
+import argparse
+import os
 import statistics
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
+
 
 def main(path):
-    runs = [json.loads(line) for line in open(path) if line.strip()]
+    runs = eroslib.read_json_lines(path)
+    if not runs:
+        sys.exit(f"bench_summary: {path} has no runs")
     by_precision = {}
     for r in runs:
         by_precision.setdefault(r["bullet_precision"], []).append(r)
@@ -33,4 +43,6 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("runs", help="`eros bench` output, one JSON line per run (e.g. results/bench-precision.jsonl)")
+    main(parser.parse_args().runs)

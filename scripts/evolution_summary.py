@@ -9,26 +9,33 @@ Markdown table.
 """
 import argparse
 import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("events")
-    p.add_argument("--json")
+    p.add_argument("events", help="`eros evolve` events file (JSON lines; one still being written is fine)")
+    p.add_argument("--json", metavar="OUT.json", help="also write the summary as JSON")
     a = p.parse_args()
     runs = {}
-    with open(a.events) as f:
-        for line in f:
-            e = json.loads(line)
-            r = runs.setdefault(e.get("run_id", 0), {"evaluations": {}, "generations": []})
-            if e["event"] == "run":
-                r["seed"] = e["seed"]
-            elif e["event"] == "evaluation":
-                r["evaluations"][e["index"]] = e
-            elif e["event"] == "generation":
-                r["generations"].append(e)
-            elif e["event"] == "done":
-                r["done"] = e
+    try:
+        events = eroslib.read_json_lines(a.events, growing=True)
+    except (OSError, ValueError) as e:
+        sys.exit(f"evolution_summary: {e}")
+    for e in events:
+        r = runs.setdefault(e.get("run_id", 0), {"evaluations": {}, "generations": []})
+        if e["event"] == "run":
+            r["seed"] = e["seed"]
+        elif e["event"] == "evaluation":
+            r["evaluations"][e["index"]] = e
+        elif e["event"] == "generation":
+            r["generations"].append(e)
+        elif e["event"] == "done":
+            r["done"] = e
     summary = []
     for run_id, r in sorted(runs.items()):
         gens = r["generations"]

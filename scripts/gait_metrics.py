@@ -8,16 +8,22 @@ the forward speed per second.
 """
 import argparse
 import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("trace")
-    p.add_argument("--from", dest="t0", type=float, default=4.0)
+    p.add_argument("trace", help="`eros eval --trace` file")
+    p.add_argument("--from", dest="t0", type=float, default=4.0, help="measure from this time on (s, default 4)")
     a = p.parse_args()
-    with open(a.trace) as f:
-        header = json.loads(f.readline())
-        ticks = [json.loads(line) for line in f if line.strip()]
+    lines = eroslib.read_json_lines(a.trace)
+    if len(lines) < 3 or lines[0].get("event") != "trace_header":
+        sys.exit(f"gait_metrics: {a.trace}: not an eros trace with ticks")
+    header, ticks = lines[0], lines[1:]
     index = {name: i for i, name in enumerate(header["key_points"])}
     dt = ticks[1]["t"] - ticks[0]["t"]
     late = [(x, y) for x, y in zip(ticks, ticks[1:]) if x["t"] >= a.t0]

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """The fitness landscape the GA starts from: N genomes drawn uniformly in [h_min, h_max]^7
-(seeded), each run through `eros eval`. Reports the share whose CPG oscillates, the share
-that stays upright for the episode, the share that walks forward at least 0.3 m, and the
-fitness distribution; writes a summary JSON and a histogram PNG.
+(seeded), their episodes run as one batch through `eros serve` (its CPG check, which the
+server does not compute, through a short `eros eval` per genome). Reports the share whose
+CPG oscillates, the share that stays upright for the episode, the share that walks
+forward at least 0.3 m, and the fitness distribution; writes a summary JSON (OUT.json) and
+a histogram PNG (OUT.png), and prints the main figures.
 
     /usr/bin/python3 scripts/landscape.py [--genomes 200] [--seed 42] [--out results/landscape]
 """
@@ -11,23 +13,26 @@ import concurrent.futures
 import json
 import os
 import random
-import statistics
-import subprocess
+import sys
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = eroslib.pyplot()
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+CPG_CHECK_SECONDS = 0.002  # `eros eval` analyses the CPG alone whatever the episode length: one step suffices
 
 
-def evaluate(eros, genome, seconds):
-    cmd = [eros, "eval", "--seconds", str(seconds), "--genome", ",".join(f"{g:.6f}" for g in genome)]
-    done = subprocess.run(cmd, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)}: {done.stderr.strip()}")
-    return json.loads(done.stdout)
+def evaluate(eros, genomes, seconds, jobs):
+    """The `eros eval` result of each genome (wall_ms aside), sent as --genome with 6 decimals."""
+    genomes = [eroslib.six_decimals(g) for g in genomes]
+    with eroslib.Server(eros, threads=jobs or 0, settings={"seconds": seconds}) as server:
+        results = server.evaluate(genomes)
+    if any("cpg" not in r for r in results):
+        with concurrent.futures.ThreadPoolExecutor(jobs or None) as pool:
+            cpgs = list(pool.map(lambda g: eroslib.run_eval(eros, g, seconds=CPG_CHECK_SECONDS)["cpg"], genomes))
+        results = [dict(r, cpg=c) for r, c in zip(results, cpgs)]
+    return [dict(sorted(r.items())) for r in results]  # eval's key order (best is written whole)
 
 
 def quantiles(values):
@@ -39,19 +44,26 @@ def quantiles(values):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--genomes", type=int, default=200)
-    p.add_argument("--seed", type=int, default=42)
-    p.add_argument("--h-min", type=float, default=1.0)
-    p.add_argument("--h-max", type=float, default=2.5)
-    p.add_argument("--seconds", type=float, default=9.0)
-    p.add_argument("--jobs", type=int, default=os.cpu_count())
-    p.add_argument("--eros", default=os.path.join(HERE, "..", "build", "eros"))
-    p.add_argument("--out", default=os.path.join(HERE, "..", "results", "landscape"))
+    p.add_argument("--genomes", type=int, default=200, help="random genomes (default 200)")
+    p.add_argument("--seed", type=int, default=42, help="seed of the genome draw (default 42)")
+    p.add_argument("--h-min", type=float, default=1.0, help="lowest gene value (default 1.0)")
+    p.add_argument("--h-max", type=float, default=2.5, help="highest gene value (default 2.5)")
+    p.add_argument("--seconds", type=float, default=9.0, help="episode length (s, default 9)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count(),
+                   help="eros serve worker threads, and CPG checks at once (default: all cores)")
+    eroslib.add_eros_argument(p)
+    p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "landscape"),
+                   help="output path without extension: OUT.json, OUT.png (default results/landscape)")
     a = p.parse_args()
+    if a.genomes < 1:
+        p.error("--genomes must be at least 1")
+    eroslib.require_eros(a.eros, "landscape")
     rng = random.Random(a.seed)
     genomes = [[rng.uniform(a.h_min, a.h_max) for _ in range(7)] for _ in range(a.genomes)]
-    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        results = list(pool.map(lambda g: evaluate(a.eros, g, a.seconds), genomes))
+    try:
+        results = evaluate(a.eros, genomes, a.seconds, a.jobs)
+    except (eroslib.ServerError, eroslib.EvalError) as e:
+        sys.exit(f"landscape: {e}")
 
     n = len(results)
     oscillating = [r for r in results if r["cpg"]["oscillates"]]

@@ -1,4 +1,5 @@
-# Shared by run.sh, test.sh and bench.sh: install what the build needs, configure, build.
+#!/usr/bin/env bash
+# Shared by the shell scripts: install what the build needs, configure, build; --help.
 # Sourced, not run.
 
 EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,6 +20,19 @@ eros_install_packages() {
   [ "$(id -u)" -eq 0 ] || sudo=(sudo)
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+# eros_usage SCRIPT [ARGS...]: with -h or --help first in ARGS, prints SCRIPT's opening
+# comment (its usage) and exits 0.
+eros_usage() {
+  local script="$1"
+  shift
+  case "${1:-}" in
+    -h | --help)
+      sed -n '2,/^[^#]/s/^# \{0,1\}//p' "$script" | sed '/^#!/d'
+      exit 0
+      ;;
+  esac
 }
 
 # eros_build DIR [cmake options...]: configures (once) and builds into DIR.

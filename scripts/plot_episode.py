@@ -9,14 +9,13 @@ figures. Writes into DIR:
     /usr/bin/python3 scripts/plot_episode.py TRACE.jsonl --out DIR [--from 4 --to 6] [--frames 12]
 """
 import argparse
-import json
 import os
 import sys
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = eroslib.pyplot()
 
 LEG_JOINTS = [("hip_pitch", "hip pitch (hip-x)"), ("knee", "knee"), ("ankle_pitch", "ankle pitch (ankle-x)"),
               ("hip_roll", "hip roll (hip-y)"), ("ankle_roll", "ankle roll (ankle-y)")]
@@ -26,11 +25,10 @@ BONES = [("pelvis", "{s}_hip"), ("{s}_hip", "{s}_knee"), ("{s}_knee", "{s}_ankle
 
 
 def read(path):
-    with open(path) as f:
-        header = json.loads(f.readline())
-        if header.get("event") != "trace_header":
-            sys.exit(f"{path}: not an eros trace (no trace_header line)")
-        ticks = [json.loads(line) for line in f if line.strip()]
+    lines = eroslib.read_json_lines(path)
+    if not lines or lines[0].get("event") != "trace_header":
+        sys.exit(f"{path}: not an eros trace (no trace_header line)")
+    header, ticks = lines[0], lines[1:]
     if not ticks:
         sys.exit(f"{path}: the trace has no ticks")
     return header, ticks
@@ -135,7 +133,7 @@ def strip_figure(header, ticks, out, frames, t0, t1):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("trace")
+    p.add_argument("trace", help="`eros eval --trace` file")
     p.add_argument("--out", required=True, help="folder for the PNGs")
     p.add_argument("--from", dest="t0", type=float, default=4.0, help="start of the joint plot and strip (s)")
     p.add_argument("--to", dest="t1", type=float, default=6.0, help="end of the joint plot and strip (s)")

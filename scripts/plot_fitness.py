@@ -8,15 +8,14 @@ overnight runs.
     /usr/bin/python3 scripts/plot_fitness.py EVENTS.jsonl [MORE.jsonl ...] --out fig8.png [--follow [SECONDS]]
 """
 import argparse
-import json
 import os
 import sys
 import time
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = eroslib.pyplot()
 
 
 def read_runs(paths):
@@ -24,17 +23,12 @@ def read_runs(paths):
     runs = {}
     for path in paths:
         try:
-            with open(path) as f:
-                lines = f.readlines()
+            events = eroslib.read_json_lines(path, growing=True)  # a line still being written is left out
         except OSError as e:
             sys.exit(f"plot_fitness: cannot read {path}: {e.strerror}")
-        for number, line in enumerate(lines, 1):
-            try:
-                event = json.loads(line)
-            except json.JSONDecodeError:
-                if number == len(lines):
-                    continue  # a line still being written
-                sys.exit(f"plot_fitness: {path}:{number} is not a JSON line")
+        except ValueError as e:
+            sys.exit(f"plot_fitness: {e}")
+        for event in events:
             key = (path, event.get("run_id", 0))
             if event.get("event") == "run":
                 f = event["settings"]["episode"]["fitness"]
@@ -92,8 +86,8 @@ def plot(paths, out):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("events", nargs="+")
-    p.add_argument("--out", required=True)
+    p.add_argument("events", nargs="+", help="`eros evolve` events files (JSON lines, may be growing)")
+    p.add_argument("--out", required=True, help="the PNG to write")
     p.add_argument("--follow", nargs="?", type=float, const=30.0, default=None, metavar="SECONDS",
                    help="refresh every SECONDS (default 30) until interrupted")
     a = p.parse_args()

@@ -1,22 +1,26 @@
 #!/usr/bin/python3
-"""Runs `eros eval` for design variants over a set of perturbed conditions and prints,
-per variant, how many episodes stayed upright and how far they walked.
+"""Runs design variants over a set of perturbed conditions and prints, per variant, how
+many episodes stayed upright and how far they walked. The episodes go through one
+`eros serve` (its thread pool, batches on several connections at once).
 
     scripts/robustness.py VARIANTS.json [--eros build/eros] [--seconds 9] [--jobs N]
 
 VARIANTS.json: {"name": {settings overrides as for eros eval --settings}, ...}.
 The conditions: the physics step --dt and half of it at friction 1.0, and friction 0.8
 and 1.2 at --dt; with --genomes K also K genomes around the default (x U(0.97, 1.03),
-fixed seed) at --dt. Standard library only."""
+fixed seed) at --dt. An episode whose settings eros refuses prints as ERROR with the
+message of `eros eval`. Needs an eros whose server takes per-request episode settings
+(`settings.episode`, docs/server.md). Standard library only."""
 import argparse
-import concurrent.futures
 import json
 import os
 import random
-import subprocess
 import sys
 
-DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
+
+DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]  # eros eval's default genome
 
 
 def conditions(genomes, seed, dt):
@@ -42,35 +46,53 @@ def merge(a, b):
     return out
 
 
-def run(eros, seconds, overrides, genome):
-    cmd = [eros, "eval", "--seconds", str(seconds), "--settings", json.dumps(overrides)]
-    if genome:
-        cmd += ["--genome", ",".join(f"{g:.6f}" for g in genome)]
-    done = subprocess.run(cmd, capture_output=True, text=True)
-    if done.returncode != 0:
-        return {"error": done.stderr.strip()}
-    return json.loads(done.stdout)
+def run_all(eros, seconds, episodes, jobs):
+    """episodes: [(overrides, genome or None)] -> one eval-style result, or {"error": stderr}, each."""
+    requests = []
+    for overrides, genome in episodes:
+        # As `eros eval --seconds S --settings OVERRIDES`: the overrides come after --seconds.
+        requests.append((eroslib.six_decimals(genome) if genome else DEFAULT_GENOME,
+                         {"episode": merge({"seconds": seconds}, overrides)}))
+    with eroslib.Server(eros, threads=jobs, connections=max(2, 2 * (jobs or os.cpu_count() or 1))) as server:
+        answers = server.evaluate_episodes(requests, errors="return")
+    results = []
+    for (overrides, genome), answer in zip(episodes, answers):
+        if isinstance(answer, eroslib.RequestError):
+            if answer.code == "unknown_field" and "'settings.episode'" in answer.message:
+                raise answer  # an eros without per-request episode settings
+            # Refused: the cell shows what `eros eval` makes of this episode (its error, as it
+            # always has; or its result, should eval take what the server refuses).
+            try:
+                answer = eroslib.run_eval(eros, eroslib.six_decimals(genome) if genome else None, seconds=seconds,
+                                          settings=overrides)
+            except eroslib.EvalError as e:
+                answer = {"error": e.stderr}
+        results.append(answer)
+    return results
 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("variants")
-    p.add_argument("--eros", default=os.path.join(os.path.dirname(__file__), "..", "build", "eros"))
-    p.add_argument("--seconds", type=float, default=9)
-    p.add_argument("--jobs", type=int, default=os.cpu_count())
-    p.add_argument("--genomes", type=int, default=0)
-    p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--dt", type=float, default=0.002, help="physics step (s)")
+    p.add_argument("variants", help="JSON file: {name: settings overrides}")
+    eroslib.add_eros_argument(p)
+    p.add_argument("--seconds", type=float, default=9, help="episode length (s, default 9)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count(), help="eros serve worker threads (default: all cores)")
+    p.add_argument("--genomes", type=int, default=0, help="genomes around the default, as extra conditions (default 0)")
+    p.add_argument("--seed", type=int, default=1, help="seed of those genomes (default 1)")
+    p.add_argument("--dt", type=float, default=0.002, help="physics step (s, default 0.002)")
     a = p.parse_args()
-    variants = json.load(open(a.variants))
+    eroslib.require_eros(a.eros, "robustness")
+    with open(a.variants) as f:
+        variants = json.load(f)
     conds = conditions(a.genomes, a.seed, a.dt)
-    jobs = {}
-    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        for name, overrides in variants.items():
-            for cname, cover, genome in conds:
-                jobs[(name, cname)] = pool.submit(run, a.eros, a.seconds, merge(overrides, cover), genome)
+    keys = [(name, cname) for name in variants for cname, _, _ in conds]
+    episodes = [(merge(overrides, cover), genome) for overrides in variants.values() for _, cover, genome in conds]
+    try:
+        results = dict(zip(keys, run_all(a.eros, a.seconds, episodes, a.jobs or 0)))
+    except eroslib.ServerError as e:
+        sys.exit(f"robustness: {e}")
     for name in variants:
-        rows = [(c, jobs[(name, c)].result()) for c, _, _ in conds]
+        rows = [(c, results[(name, c)]) for c, _, _ in conds]
         upright = sum(1 for _, r in rows if "error" not in r and not r["fell"])
         cells = []
         for c, r in rows:

@@ -7,6 +7,7 @@
 # Extra arguments go to `eros evolve` for a new evolution (e.g. --seed 3 --runs 5).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+eros_usage "$0" "$@"
 eros_install_packages
 eros_build "$EROS_ROOT/build" -DCMAKE_BUILD_TYPE=Release >&2
 out="$EROS_ROOT/results/raw/evolution.jsonl"

@@ -9,6 +9,8 @@ exactly the same disturbances (pushes and sensor-noise stream come from the seed
 Then the SLS variants that the paper leaves open (waiting time, learning rates) at the
 middle push level. Everything goes to OUT: summary.json, summary.md, fig9_distance.png,
 fig10_angular_velocity.png, fig11_tilt.png (one representative seed) and summary_bars.png.
+The episodes run through one `eros serve` (per-request episode settings, docs/server.md);
+the two traced episodes of the figures through `eros eval --trace`.
 
     /usr/bin/python3 scripts/sls_experiment.py [--eros build/eros] [--genome S1,..,S7 |
         --evolution results/evolution_5seeds.json] [--seeds 20] [--out results/sls] [--jobs N]
@@ -18,15 +20,13 @@ import json
 import math
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = eroslib.pyplot()
 
 # The disturbances, fixed before any SLS result was seen except the push-level calibration
 # of docs/sls.md (levels chosen so that the off arm ranges from no falls to most falling).
@@ -55,7 +55,7 @@ def default_genome(evolution_path):
     with open(evolution_path) as f:
         runs = json.load(f)
     best = min(runs, key=lambda r: r["best_fitness"]["total"])
-    name = os.path.relpath(evolution_path, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    name = os.path.relpath(evolution_path, eroslib.REPO)
     return best["best_genome"], f"{name}: best of seed {best['seed']}"
 
 
@@ -66,14 +66,19 @@ def settings_for(seed, force_n, sls):
     return settings
 
 
-def run_episode(eros, genome, settings, trace=None):
-    command = [eros, "eval", "--genome", ",".join(repr(g) for g in genome), "--settings", json.dumps(settings)]
-    if trace:
-        command += ["--trace", trace]
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        sys.exit(f"eros eval failed ({done.returncode}): {done.stderr.strip()}\n  command: {' '.join(command)}")
-    result = json.loads(done.stdout)
+def run_episodes(eros, genome, settings, jobs):
+    """The flat result of GENOME under each of SETTINGS (eval --settings overrides), through eros serve."""
+    threads = jobs or os.cpu_count() or 1
+    with eroslib.Server(eros, threads=threads, connections=2 * threads) as server:
+        return [flatten(r) for r in server.evaluate_episodes([(genome, {"episode": s}) for s in settings])]
+
+
+def run_traced(eros, genome, settings, trace):
+    """One episode through `eros eval --trace TRACE` (the server does not trace)."""
+    return flatten(eroslib.run_eval(eros, genome, settings=settings, trace=trace))
+
+
+def flatten(result):
     flat = {"distance_m": result["distance_m"], "fell": result["fell"], "fall_time_s": result["fall_time_s"]}
     flat.update(result["oscillation"])
     if result["sls"]:
@@ -93,9 +98,7 @@ def summarise(rows):
 
 
 def read_trace(path):
-    with open(path) as f:
-        f.readline()
-        return [json.loads(line) for line in f if line.strip()]
+    return eroslib.read_json_lines(path)[1:]  # after the trace_header line
 
 
 def figure_pair(traces, series, ylabels, title, path):
@@ -162,19 +165,21 @@ def markdown(summary):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--eros", default=os.path.join(here, "..", "build", "eros"))
+    eroslib.add_eros_argument(parser)
     parser.add_argument("--genome", help="S1..S7, comma-separated (default: the best of --evolution)")
-    parser.add_argument("--evolution", default=os.path.join(here, "..", "results", "evolution_5seeds.json"))
-    parser.add_argument("--seeds", type=int, default=20, help="disturbance seeds 0..N-1 (at least 10)")
-    parser.add_argument("--out", default=os.path.join(here, "..", "results", "sls"))
-    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--evolution", default=os.path.join(eroslib.REPO, "results", "evolution_5seeds.json"),
+                        help="evolution summary (scripts/evolution_summary.py --json) whose best genome walks "
+                             "(default results/evolution_5seeds.json)")
+    parser.add_argument("--seeds", type=int, default=20, help="disturbance seeds 0..N-1 (at least 10; default 20)")
+    parser.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "sls"),
+                        help="output folder (default results/sls)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="eros serve worker threads (default: all cores)")
     args = parser.parse_args()
     if args.seeds < 2:
         sys.exit("--seeds must be at least 2 (the issue asks for at least 10)")
-    if not os.access(args.eros, os.X_OK):
-        sys.exit(f"{args.eros}: no eros binary (build first: scripts/run.sh or cmake --build build)")
+    eroslib.require_eros(args.eros, "sls_experiment")
     if args.genome:
         genome, source = [float(g) for g in args.genome.split(",")], "--genome"
         if len(genome) != 7:
@@ -187,9 +192,11 @@ def main():
             for seed in range(args.seeds)]
     jobs += [(str(VARIANT_FORCE_N), name, seed, settings_for(seed, VARIANT_FORCE_N, sls))
              for name, sls in VARIANTS.items() for seed in range(args.seeds)]
-    print(f"sls_experiment: {len(jobs)} episodes on {args.jobs} processes", file=sys.stderr)
-    with ThreadPoolExecutor(args.jobs) as pool:
-        results = list(pool.map(lambda job: run_episode(args.eros, genome, job[3]), jobs))
+    print(f"sls_experiment: {len(jobs)} episodes through eros serve on {args.jobs} threads", file=sys.stderr)
+    try:
+        results = run_episodes(args.eros, genome, [job[3] for job in jobs], args.jobs)
+    except eroslib.ServerError as e:
+        sys.exit(f"sls_experiment: {e}")
     rows = {}
     for (force, arm, seed, _), result in zip(jobs, results):
         rows.setdefault((force, arm), []).append(dict(result, seed=seed))
@@ -219,7 +226,10 @@ def main():
     with tempfile.TemporaryDirectory() as tmp:
         for arm in ("off", "sls"):
             path = os.path.join(tmp, f"{arm}.jsonl")
-            run_episode(args.eros, genome, settings_for(0, VARIANT_FORCE_N, ARMS[arm]), trace=path)
+            try:
+                run_traced(args.eros, genome, settings_for(0, VARIANT_FORCE_N, ARMS[arm]), path)
+            except eroslib.EvalError as e:
+                sys.exit(f"sls_experiment: {e}")
             traces[arm] = read_trace(path)
     start_x = {arm: ticks[0]["torso_position_m"][0] for arm, ticks in traces.items()}
     figure_pair(traces, [lambda t: t["torso_position_m"][0] - start_x["off"]], ["forward distance (m)"],

@@ -27,10 +27,10 @@ import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 
-import matplotlib
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+plt = eroslib.pyplot()
 
 
 def fail(message):
@@ -88,16 +88,12 @@ def load_spec(path):
 
 
 def read_events(path):
-    events = []
     if not os.path.exists(path):
-        return events
-    with open(path) as f:
-        for line in f:
-            try:
-                events.append(json.loads(line))
-            except json.JSONDecodeError:
-                break  # a line cut by a kill: the checkpoint knows where to resume
-    return events
+        return []
+    try:
+        return eroslib.read_json_lines(path, growing=True)  # a line cut by a kill: the checkpoint knows where to resume
+    except ValueError as e:
+        fail(str(e))
 
 
 def finished(events, runs):
@@ -168,15 +164,13 @@ def plot(rows, curves, path):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("spec")
-    parser.add_argument("--out", required=True)
-    parser.add_argument("--eros", default=os.path.join(here, "..", "build", "eros"))
+    parser.add_argument("spec", help="the sweep (JSON, see above)")
+    parser.add_argument("--out", required=True, help="output folder (resumable)")
+    eroslib.add_eros_argument(parser)
     parser.add_argument("--jobs", type=int, default=0, help="evolutions at once (default: cores / threads_per_point)")
     args = parser.parse_args()
-    if not os.access(args.eros, os.X_OK):
-        fail(f"{args.eros}: no eros binary (build it first: cmake --build build)")
+    eroslib.require_eros(args.eros, "sweep")
     spec = load_spec(args.spec)
     threads = spec.get("threads_per_point", 1)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // threads)

@@ -4,6 +4,7 @@
 #   scripts/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build-sanitize/
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+eros_usage "$0" "$@"
 eros_install_packages
 if [ "${1:-}" = "--sanitize" ]; then
   dir="$EROS_ROOT/build-sanitize"

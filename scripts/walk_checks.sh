@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The walking acceptance runs: the default genome for 9 s and 30 s, at ground friction
-# 0.8 and 1.2, and with the physics step halved. One line per run.
-#   scripts/walk_checks.sh [EROS]     (default build/eros)
+# 0.8 and 1.2, and with the physics step halved and quartered. One Markdown table row per run.
+#   scripts/walk_checks.sh [EROS]     (default: $EROS, else build/eros)
 set -euo pipefail
-eros="${1:-$(dirname "$0")/../build/eros}"
+source "$(dirname "$0")/lib.sh"
+eros_usage "$0" "$@"
+eros="${1:-${EROS:-$EROS_ROOT/build/eros}}"
 run() {
   local label="$1"
   shift

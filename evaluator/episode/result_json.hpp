@@ -10,4 +10,9 @@ namespace eros::evaluator {
 
 nlohmann::json result_fields(const EpisodeResult& result);
 
+/// The CPG alone, without the body (12 s of the network at the physics step): does this
+/// genome make it oscillate? {"oscillates", "frequency_hz", "min_amplitude"}, as `eros eval`
+/// and the server's results report it.
+nlohmann::json cpg_fields(const EpisodeModel& model, const Genome& genome);
+
 }  // namespace eros::evaluator

@@ -2,8 +2,11 @@
 """The small sweep example end to end: every point runs, the summary (CSV, JSON, PNG)
 appears, a second run skips every finished point, and a killed point resumes.
 
-    sweep_check.py EROS SPEC
+    /usr/bin/python3 tests/scripts/sweep_check.py EROS SPEC     (CTest: sweep_small)
+
+Prints "sweep_check: ok", or exits non-zero naming what failed.
 """
+import argparse
 import csv
 import json
 import os
@@ -12,8 +15,16 @@ import sys
 import tempfile
 import time
 
-eros, spec = sys.argv[1], sys.argv[2]
-sweep = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "sweep.py")
+SCRIPTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts")
+sys.path.insert(0, SCRIPTS)
+import eroslib  # noqa: E402
+
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("eros", help="the eros binary")
+parser.add_argument("spec", help="the sweep spec (scripts/examples/sweep_small.json)")
+arguments = parser.parse_args()
+eros, spec = arguments.eros, arguments.spec
+sweep = os.path.join(SCRIPTS, "sweep.py")
 
 
 def run(out):
@@ -45,8 +56,7 @@ with tempfile.TemporaryDirectory() as out:
     events = os.path.join(out, "points", "000.jsonl")
 
     def outcome_of(path):
-        with open(path) as f:
-            parsed = [json.loads(line) for line in f]
+        parsed = eroslib.read_json_lines(path)
         return [(e["genome"], e["fitness"]) for e in parsed if e["event"] == "evaluation"], \
                [e["best_genome"] for e in parsed if e["event"] == "done"]
 
