@@ -29,7 +29,27 @@ target_compile_definitions(eros_tests PRIVATE
   EROS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eros_tests eros)
 include(Catch)
-catch_discover_tests(eros_tests)
+# CTest labels: every test is `unit` or `e2e`, and also `slow` if it takes more than about
+# 2 s (`ctest -L unit` runs in seconds; `ctest -LE slow` leaves out the long ones). They
+# come from the Catch tags: [e2e] for tests that run the eros binary, a script, or a real
+# server over sockets; [slow] for the long ones. The four tag expressions below split the
+# tests without overlap, so each is discovered once, by exactly one of these calls.
+# (No test name may contain ';': CTest would split it into two tests that run nothing.)
+catch_discover_tests(eros_tests TEST_SPEC "~[e2e]~[slow]" TEST_LIST eros_tests_unit)
+catch_discover_tests(eros_tests TEST_SPEC "~[e2e][slow]" TEST_LIST eros_tests_unit_slow)
+catch_discover_tests(eros_tests TEST_SPEC "[e2e]~[slow]" TEST_LIST eros_tests_e2e)
+catch_discover_tests(eros_tests TEST_SPEC "[e2e][slow]" TEST_LIST eros_tests_e2e_slow)
+# Catch's PROPERTIES cannot carry a list (two labels), so the labels are set by a CTest
+# script that runs after the discovered tests are included.
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/eros_tests_labels.cmake" [=[
+foreach(kind unit unit_slow e2e e2e_slow)
+  if(eros_tests_${kind})
+    string(REPLACE "_" ";" labels "${kind}")
+    set_tests_properties(${eros_tests_${kind}} PROPERTIES LABELS "${labels}")
+  endif()
+endforeach()
+]=])
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/eros_tests_labels.cmake")
 
 # End to end through the scripts users run (Debian's Python, which has matplotlib).
 find_program(EROS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -39,9 +59,15 @@ if(EROS_PYTHON)
              COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/examples/random_search_client.py
                      --eros $<TARGET_FILE:eros> --transport ${transport} --iterations 2 --batch 3 --seconds 1 --threads 2)
     set_tests_properties(random_search_client_${transport} PROPERTIES
-                         PASS_REGULAR_EXPRESSION "\"transport\": \"${transport}\".*\"evaluations\": 6, \"server_exit\": 0")
+                         PASS_REGULAR_EXPRESSION "\"transport\": \"${transport}\".*\"evaluations\": 6, \"server_exit\": 0"
+                         LABELS e2e)
   endforeach()
   add_test(NAME sweep_small
            COMMAND ${CMAKE_COMMAND} -E env ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/sweep_check.py
                    $<TARGET_FILE:eros> ${PROJECT_SOURCE_DIR}/scripts/examples/sweep_small.json)
+  set_tests_properties(sweep_small PROPERTIES LABELS "e2e;slow")
+  add_test(NAME eroslib_check
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/eroslib_check.py $<TARGET_FILE:eros>)
+  add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
+  set_tests_properties(eroslib_check scripts_check PROPERTIES LABELS "e2e;slow")
 endif()

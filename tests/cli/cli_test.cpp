@@ -1,17 +1,36 @@
 // End-to-end: the eros binary as a user runs it.
 
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "tests/test_support.hpp"
+
+extern char** environ;
+
 namespace {
+
+using eros::test::TempDir;
+
+// How long a test waits for eros to get somewhere or to exit before it fails: far more
+// than any of these runs needs, so that only a hang trips it, even on a loaded machine.
+constexpr std::chrono::milliseconds kDeadline{std::chrono::seconds(120)};
 
 struct Run {
   int exit_code = -1;
@@ -19,10 +38,8 @@ struct Run {
 };
 
 Run run(const std::string& arguments) {
-  char err_path[] = "/tmp/eros_cli_test_XXXXXX";
-  const int fd = mkstemp(err_path);
-  REQUIRE(fd >= 0);
-  close(fd);
+  const TempDir dir("eros_cli_test");
+  const std::string err_path = dir.file("stderr");
   const std::string command = std::string(EROS_BINARY) + " " + arguments + " 2>" + err_path;
   Run r;
   FILE* pipe = popen(command.c_str(), "r");
@@ -36,13 +53,127 @@ Run run(const std::string& arguments) {
   std::stringstream text;
   text << err.rdbuf();
   r.err = text.str();
-  std::remove(err_path);
   return r;
 }
 
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Complete lines in `path` so far (0 while it does not exist).
+long complete_lines(const std::string& path) {
+  std::ifstream in(path);
+  return std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n');
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "wait status " + std::to_string(status);
+}
+
+// The eros binary run directly (no shell) as a child the test can signal and wait for:
+// stdin is a pipe the test holds open (so `serve` never sees the end of its input), stdout
+// and stderr go to files. If a failed check leaves it running, the destructor kills and
+// reaps it (declare it after the TempDir it writes into, so it goes first).
+class Child {
+ public:
+  Child(const std::vector<std::string>& arguments, const std::string& out_path, const std::string& err_path)
+      : err_path_(err_path) {
+    std::vector<std::string> words{EROS_BINARY};
+    words.insert(words.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    int fds[2];
+    REQUIRE(::pipe2(fds, O_CLOEXEC) == 0);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    // Default signal handling and nothing blocked, whatever the test runner left us with.
+    posix_spawnattr_t attributes;
+    posix_spawnattr_init(&attributes);
+    sigset_t none, defaults;
+    sigemptyset(&none);
+    sigemptyset(&defaults);
+    for (int s : {SIGINT, SIGTERM, SIGPIPE}) sigaddset(&defaults, s);
+    posix_spawnattr_setsigmask(&attributes, &none);
+    posix_spawnattr_setsigdefault(&attributes, &defaults);
+    posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+    const int error = posix_spawn(&pid_, argv[0], &actions, &attributes, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attributes);
+    ::close(fds[0]);
+    stdin_ = fds[1];
+    if (error != 0) {
+      reaped_ = true;  // there is no child
+      FAIL("cannot start " << EROS_BINARY << ": " << std::strerror(error));
+    }
+  }
+  ~Child() {
+    if (!reaped_) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &status_, 0);
+    }
+    if (stdin_ >= 0) ::close(stdin_);
+  }
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  void write_stdin(const std::string& data) {
+    std::size_t done = 0;
+    while (done < data.size()) {
+      const ssize_t n = ::write(stdin_, data.data() + done, data.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      REQUIRE(n > 0);
+      done += static_cast<std::size_t>(n);
+    }
+  }
+  /// Whether it has exited (it is reaped then, and status() is its wait status).
+  bool exited() {
+    if (!reaped_ && ::waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
+    return reaped_;
+  }
+  int status() const { return status_; }
+  /// Sends `signal` unless it has been reaped already (a zombie takes it harmlessly).
+  void signal(int signal) {
+    if (!reaped_) REQUIRE(::kill(pid_, signal) == 0);
+  }
+  /// Waits until it exits; fails the test if that takes longer than `timeout`.
+  int wait(std::chrono::milliseconds timeout, const std::string& what) {
+    eros::test::wait_until([this] { return exited(); }, timeout, what);
+    return status_;
+  }
+  /// Waits until `path` has at least `lines` complete lines; fails the test, with the
+  /// child's stderr, if the child exits first or `timeout` passes.
+  void wait_for_lines(const std::string& path, long lines, std::chrono::milliseconds timeout) {
+    const std::string what = std::to_string(lines) + " lines in " + path;
+    eros::test::wait_until(
+        [&] {
+          if (complete_lines(path) >= lines) return true;
+          if (exited() && complete_lines(path) < lines)
+            FAIL("eros exited (" << describe(status_) << ") before there were " << what << "; its stderr: "
+                                 << read_file(err_path_));
+          return false;
+        },
+        timeout, what);
+  }
+  std::string err() const { return read_file(err_path_); }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool reaped_ = false;
+  int stdin_ = -1;
+  std::string err_path_;
+};
+
 }  // namespace
 
-TEST_CASE("eros model prints one JSON object with the model") {
+TEST_CASE("eros model prints one JSON object with the model", "[e2e]") {
   const Run r = run("model");
   REQUIRE(r.exit_code == 0);
   CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
@@ -59,7 +190,7 @@ TEST_CASE("eros model prints one JSON object with the model") {
   CHECK(j["sole_sensors"][0]["paper_name"] == "Sp_1");
 }
 
-TEST_CASE("eros stand prints the standing report") {
+TEST_CASE("eros stand prints the standing report", "[e2e]") {
   const Run r = run("stand --seconds 2");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
@@ -69,10 +200,10 @@ TEST_CASE("eros stand prints the standing report") {
   CHECK(j["sole_force_sum_n"].get<double>() == Approx(29.43).epsilon(0.05));
 }
 
-TEST_CASE("eros eval prints one walk with every field") {
-  char trace_path[] = "/tmp/eros_trace_XXXXXX";
-  close(mkstemp(trace_path));
-  const Run r = run(std::string("eval --seconds 3 --trace ") + trace_path);
+TEST_CASE("eros eval prints one walk with every field", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string trace_path = dir.file("trace.jsonl");
+  const Run r = run("eval --seconds 3 --trace " + trace_path);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"genome", "fitness", "mean_velocity_mps", "distance_m", "lateral_drift_m", "fell",
@@ -92,7 +223,6 @@ TEST_CASE("eros eval prints one walk with every field") {
     last = nlohmann::json::parse(line);
     ++lines;
   }
-  std::remove(trace_path);
   CHECK(lines == 1 + 1500);
   for (const char* key : {"t", "torso_position_m", "torso_pitch_rad", "torso_roll_rad", "angular_velocity_rad_s",
                           "sole_force_n", "theta", "target_rad", "angle_rad"})
@@ -101,10 +231,10 @@ TEST_CASE("eros eval prints one walk with every field") {
   CHECK(last["angle_rad"].size() == 18);
 }
 
-TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick") {
-  char trace_path[] = "/tmp/eros_trace_XXXXXX";
-  close(mkstemp(trace_path));
-  const Run r = run(std::string("eval --seconds 1 --sls on --trace ") + trace_path);
+TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string trace_path = dir.file("trace.jsonl");
+  const Run r = run("eval --seconds 1 --sls on --trace " + trace_path);
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["sls"].is_object());
@@ -126,12 +256,11 @@ TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per ti
     CHECK(tick["sls"]["error"].get<double>() >= 0);
     ++lines;
   }
-  std::remove(trace_path);
   CHECK(lines == 500);
   CHECK(nlohmann::json::parse(run("eval --seconds 0.2").out)["sls"].is_null());
 }
 
-TEST_CASE("eros eval rejects a bad genome, naming the gene") {
+TEST_CASE("eros eval rejects a bad genome, naming the gene", "[e2e]") {
   const std::pair<const char*, const char*> cases[] = {
       {"eval --genome 1,2,3", "7 genes"},
       {"eval --genome 1.5,1.5,1.5,nan,1.5,1.5,1.5", "S4"},
@@ -172,57 +301,65 @@ std::string write_small_config(const std::string& dir) {
   return path;
 }
 
-// Shell: wait (at most 60 s) until FILE has at least N lines.
-std::string wait_for_lines(const std::string& file, int lines) {
-  return "for i in $(seq 1200); do [ -f " + file + " ] && [ $(wc -l < " + file + ") -ge " + std::to_string(lines) +
-         " ] && break; sleep 0.05; done";
-}
-
-std::string make_temp_dir() {
-  char dir[] = "/tmp/eros_evolve_test_XXXXXX";
-  REQUIRE(mkdtemp(dir) != nullptr);
-  return dir;
-}
-
 }  // namespace
 
-TEST_CASE("eros evolve killed with SIGKILL resumes to the events of an unbroken run") {
-  const std::string dir = make_temp_dir();
-  const std::string config = write_small_config(dir);
-  REQUIRE(run("evolve --threads 1 --config " + config + " --out " + dir + "/unbroken.jsonl").exit_code == 0);
-  const auto reference = events_without_timing(dir + "/unbroken.jsonl");
+TEST_CASE("eros evolve killed with SIGKILL resumes to the events of an unbroken run", "[e2e][slow]") {
+  const TempDir dir("eros_evolve_test");
+  const std::string config = write_small_config(dir.str());
+  REQUIRE(run("evolve --threads 1 --config " + config + " --out " + dir.file("unbroken.jsonl")).exit_code == 0);
+  const auto reference = events_without_timing(dir.file("unbroken.jsonl"));
   REQUIRE(reference.size() == 1 + 4 + 1 + 6 * 2 + 1);
-  // Kill it part-way (wherever it is), then resume.
-  const std::string killed = dir + "/killed.jsonl";
-  // Kill it once it has passed its first checkpoint (wherever it is then), then resume.
-  std::system((std::string("(") + EROS_BINARY + " evolve --threads 1 --config " + config + " --out " + killed +
-               " 2>/dev/null & pid=$!; " + wait_for_lines(killed, 8) + "; kill -9 $pid; wait $pid) 2>/dev/null")
-                  .c_str());
+  const std::string killed = dir.file("killed.jsonl");
+  {
+    // Kill it once it has passed its first checkpoint (wherever it is then), then resume.
+    Child evolve({"evolve", "--threads", "1", "--config", config, "--out", killed}, "/dev/null",
+                 dir.file("killed.err"));
+    evolve.wait_for_lines(killed, 8, kDeadline);
+    evolve.signal(SIGKILL);
+    evolve.wait(kDeadline, "eros evolve to go after SIGKILL");
+  }
   const Run resumed = run("evolve --resume " + killed);
   CHECK(resumed.exit_code == 0);
   CHECK(events_without_timing(killed) == reference);
 }
 
-TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exits non-zero, and resumes") {
-  const std::string dir = make_temp_dir();
-  const std::string config = write_small_config(dir);
-  REQUIRE(run("evolve --threads 2 --config " + config + " --out " + dir + "/unbroken.jsonl").exit_code == 0);
-  const std::string path = dir + "/int.jsonl";
-  const int status = std::system((std::string("(") + EROS_BINARY + " evolve --threads 2 --config " + config +
-                                  " --out " + path + " 2>/dev/null & pid=$!; " + wait_for_lines(path, 8) +
-                                  "; kill -INT $pid; wait $pid; exit $?)")
-                                     .c_str());
+TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exits non-zero, and resumes",
+          "[e2e][slow]") {
+  const TempDir dir("eros_evolve_test");
+  // Ten generations of 3 s episodes: when the signal comes, right after the first
+  // generation, there are nine still to go (over a second even on an idle machine), so it
+  // always lands in the middle of the run.
+  constexpr int kGenerations = 10;
+  const std::string config = dir.file("long.json");
+  std::ofstream(config) << R"({"seed": 5, "ga": {"population": 4, "generations": )" << kGenerations
+                        << R"(}, "episode": {"seconds": 3.0}})";
+  REQUIRE(run("evolve --threads 2 --config " + config + " --out " + dir.file("unbroken.jsonl")).exit_code == 0);
+  const std::string path = dir.file("int.jsonl");
+  Child evolve({"evolve", "--threads", "2", "--config", config, "--out", path}, "/dev/null", dir.file("int.err"));
+  // It has demonstrably started: the run line, the initial population's 4 evaluations and
+  // its generation, then the first offspring's evaluation and generation (and checkpoint).
+  evolve.wait_for_lines(path, 8, kDeadline);
+  evolve.signal(SIGINT);
+  const int status = evolve.wait(kDeadline, "eros evolve to exit after SIGINT");
+  INFO("eros evolve: " << describe(status) << "; stderr: " << evolve.err());
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) == 130);
+  CHECK_THAT(evolve.err(), Catch::Contains("interrupted"));
   const auto events = events_without_timing(path);
   REQUIRE(events.size() >= 8);
-  if (events.back()["status"] == "interrupted") {  // it was still running when the signal came
-    CHECK(WEXITSTATUS(status) == 130);
-    CHECK(events.back()["event"] == "done");
-  }
+  // One done event (one run), the last line, saying interrupted before the last generation,
+  // right after the generation that was in flight when the signal came.
+  REQUIRE(std::count_if(events.begin(), events.end(), [](const auto& e) { return e["event"] == "done"; }) == 1);
+  REQUIRE(events.back()["event"] == "done");
+  REQUIRE(events.back()["status"] == "interrupted");
+  REQUIRE(events.back()["generations"].get<int>() < kGenerations);
+  REQUIRE(events[events.size() - 2]["event"] == "generation");
+  REQUIRE(events[events.size() - 2]["generation"] == events.back()["generations"]);
   CHECK(run("evolve --resume " + path).exit_code == 0);
-  CHECK(events_without_timing(path) == events_without_timing(dir + "/unbroken.jsonl"));
+  CHECK(events_without_timing(path) == events_without_timing(dir.file("unbroken.jsonl")));
 }
 
-TEST_CASE("eros evolve rejects bad arguments") {
+TEST_CASE("eros evolve rejects bad arguments", "[e2e]") {
   const std::pair<const char*, const char*> cases[] = {
       {"evolve --generations -3", "generations"},
       {"evolve --population 1", "population"},
@@ -243,7 +380,7 @@ TEST_CASE("eros evolve rejects bad arguments") {
   }
 }
 
-TEST_CASE("eros bench prints medians and ranges") {
+TEST_CASE("eros bench prints medians and ranges", "[e2e]") {
   const Run r = run(
       "bench --repeats 1 --timed-seconds 0.05 --builds 2 --episode-seconds 0.2 --pool-evaluations 2 "
       "--server-evaluations 2");
@@ -258,7 +395,7 @@ TEST_CASE("eros bench prints medians and ranges") {
   CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
 }
 
-TEST_CASE("every verb has --help") {
+TEST_CASE("every verb has --help", "[e2e]") {
   for (const char* verb : {"model", "stand", "eval", "evolve", "serve", "bench"}) {
     INFO(verb);
     const Run r = run(std::string(verb) + " --help");
@@ -270,7 +407,7 @@ TEST_CASE("every verb has --help") {
   CHECK_THAT(top.out, Catch::Contains("stand") && Catch::Contains("bench") && Catch::Contains("serve"));
 }
 
-TEST_CASE("bad arguments get a message and exit code 2") {
+TEST_CASE("bad arguments get a message and exit code 2", "[e2e]") {
   const std::pair<const char*, const char*> cases[] = {
       {"stand --seconds abc", "seconds"},
       {"stand --seconds -1", "seconds"},
@@ -293,8 +430,9 @@ TEST_CASE("bad arguments get a message and exit code 2") {
   }
 }
 
-TEST_CASE("eros serve answers JSON lines on stdin/stdout and exits 0 at the end of its input") {
-  const std::string requests = make_temp_dir() + "/requests.jsonl";
+TEST_CASE("eros serve answers JSON lines on stdin/stdout and exits 0 at the end of its input", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string requests = dir.file("requests.jsonl");
   std::ofstream(requests)
       << R"({"type":"evaluate","id":"x","genomes":[[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.546,1.23,1.901,1.676,2.158,1.39,1.12]],"settings":{"seconds":0.5}})"
       << '\n'
@@ -327,18 +465,22 @@ TEST_CASE("eros serve answers JSON lines on stdin/stdout and exits 0 at the end 
   CHECK(statuses == 1);
 }
 
-TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in-flight work and exits 0") {
-  const std::string dir = make_temp_dir();
+TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in-flight work and exits 0", "[e2e]") {
+  const TempDir dir("eros_cli_test");
   std::string genomes;
   for (int i = 0; i < 10; ++i) genomes += std::string(i ? "," : "") + "[1.5,1.5,1.5,1.5,1.5,1.5,1.5]";
   const std::string request = R"({"type":"evaluate","id":1,"genomes":[)" + genomes + R"(],"settings":{"seconds":2}})";
   for (const std::string mode : {"finish", "cancel"}) {
     INFO(mode);
-    const std::string out = dir + "/" + mode + ".jsonl";
-    const int status = std::system(("((echo '" + request + "'; sleep 2) | " + EROS_BINARY +
-                                    " serve --threads 2 --on-term " + mode + " > " + out + " 2>/dev/null & pid=$!; " +
-                                    wait_for_lines(out, 1) + "; kill -TERM $pid; wait $pid; exit $?)")
-                                       .c_str());
+    const std::string out = dir.file(mode + ".jsonl");
+    Child serve({"serve", "--threads", "2", "--on-term", mode}, out, dir.file(mode + ".err"));
+    // Its stdin stays open: it stops because of the signal, not at the end of its input.
+    serve.write_stdin(request + "\n");
+    serve.wait_for_lines(out, 1, kDeadline);  // the first result: the batch is in flight
+    serve.signal(SIGTERM);
+    const int status = serve.wait(kDeadline, "eros serve to exit after SIGTERM");
+    INFO("eros serve: " << describe(status) << "; stderr: " << serve.err());
+    CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 0);
     std::ifstream in(out);
     std::string line, last;
@@ -354,8 +496,9 @@ TEST_CASE("eros serve on SIGTERM finishes (or with --on-term cancel, cancels) in
   }
 }
 
-TEST_CASE("eros serve skips a line over 1 MiB with an error and goes on") {
-  const std::string requests = make_temp_dir() + "/long.jsonl";
+TEST_CASE("eros serve skips a line over 1 MiB with an error and goes on", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string requests = dir.file("long.jsonl");
   {
     std::ofstream out(requests);
     out << R"({"type":"evaluate","id":"big","genomes":[)";
@@ -372,7 +515,7 @@ TEST_CASE("eros serve skips a line over 1 MiB with an error and goes on") {
   CHECK(nlohmann::json::parse(second)["id"] == "after");
 }
 
-TEST_CASE("eros serve rejects bad options") {
+TEST_CASE("eros serve rejects bad options", "[e2e]") {
   for (const auto& [arguments, expected] : {std::pair{"serve --listen 70000", "port"},
                                             std::pair{"serve --on-term later", "--on-term"},
                                             std::pair{"serve --max-batch 0", "--max-batch"},

@@ -38,7 +38,7 @@ TEST_CASE("a forward pass matches values computed by hand") {
   CHECK(y == Approx(sig(1.5 * s1 - 2.0 * s2 + 0.3)).epsilon(1e-12));
 }
 
-TEST_CASE("initial weights are seeded: same seed, same network; another seed, another") {
+TEST_CASE("initial weights are seeded: same seed, same network, and another seed, another") {
   ElmanSettings s;
   const ElmanNetwork a(s), b(s);
   CHECK(a.V() == b.V());

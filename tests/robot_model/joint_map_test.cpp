@@ -8,7 +8,7 @@
 
 using namespace eros::robot_model;
 
-TEST_CASE("Table 1 numbers 14 joints once each, as READING.md §2 reads them") {
+TEST_CASE("Table 1 numbers 14 joints once each, as docs/paper.md §2 reads them") {
   std::set<int> seen;
   for (const PaperJoint& j : paper_joints())
     if (j.table1_index) CHECK(seen.insert(*j.table1_index).second);
@@ -17,7 +17,7 @@ TEST_CASE("Table 1 numbers 14 joints once each, as READING.md §2 reads them") {
   CHECK(*seen.rbegin() == 14);
 }
 
-TEST_CASE("Table 1 joint numbers against READING.md §2, joint by joint") {
+TEST_CASE("Table 1 joint numbers against docs/paper.md §2, joint by joint") {
   // n: 1,3 hip-x of leg B, A; 2,4 knee B, A; 5,6 hip-y B, A; 7,8 ankle-x B, A; 9,10 ankle-y B, A;
   // 11,14 hand-y (right, left); 12,13 hand-x (right, left). Leg A = left.
   const std::pair<const char*, int> expected[] = {

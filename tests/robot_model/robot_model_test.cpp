@@ -53,7 +53,7 @@ TEST_CASE("the EROS model has 18 revolute joints, 3.000 kg and 0.60 m") {
   CHECK(model.links()[0].name == "torso");
 }
 
-TEST_CASE("every joint limit is the one READING.md specifies") {
+TEST_CASE("every joint limit is the one docs/paper.md §1 specifies") {
   using std::numbers::pi;
   const RobotModel& model = eros_model();
   auto limits = [&](const std::string& name) {
@@ -126,7 +126,7 @@ TEST_CASE("the torso's inertia is trunk plus head about their common centre of m
   for (int k = 0; k < 3; ++k) CHECK(torso.inertia_kgm2[k] == Approx(sum[k]).epsilon(1e-3));
 }
 
-TEST_CASE("sole sensors sit at the four bottom corners of each sole, in READING.md's order") {
+TEST_CASE("sole sensors sit at the four bottom corners of each sole, in the order of docs/paper.md §2") {
   const RobotModel& model = eros_model();
   REQUIRE(model.sole_sensors().size() == 8);
   const std::vector<Eigen::Isometry3d> poses = model.link_poses(std::vector<double>(18, 0.0));

@@ -71,6 +71,10 @@ with tempfile.TemporaryDirectory() as out:
         if os.path.exists(events) and '"generation":1' in open(events).read():
             break
         time.sleep(0.01)
+    else:
+        child.kill()
+        child.wait()
+        sys.exit("sweep_check: the killed point never reached generation 1 within the deadline")
     child.kill()
     child.wait()
     log = run(out)

@@ -12,7 +12,7 @@ namespace {
 using eros::test::eros_model;
 }  // namespace
 
-TEST_CASE("the robot stands for 10 s on its soles, with either servo") {
+TEST_CASE("the robot stands for 10 s on its soles, with either servo", "[slow]") {
   for (const auto mode : {robot_model::ServoSettings::Mode::motor, robot_model::ServoSettings::Mode::pd}) {
     INFO(robot_model::to_string(mode));
     evaluator::StandSettings settings;

@@ -26,11 +26,7 @@ evaluator::EvolutionSettings small(int offspring = 1) {
   return s;
 }
 
-std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "eros_evolution_test";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+using Dir = eros::test::TempDir;  // each test's own, removed at its end
 
 std::vector<nlohmann::json> read_events(const std::string& path, bool strip_timing = true) {
   std::ifstream in(path);
@@ -43,9 +39,8 @@ std::vector<nlohmann::json> read_events(const std::string& path, bool strip_timi
   return out;
 }
 
-std::vector<nlohmann::json> evolve(const evaluator::EvolutionSettings& s, int threads, const std::string& name) {
+std::vector<nlohmann::json> evolve(const evaluator::EvolutionSettings& s, int threads, const std::string& path) {
   evaluator::EvaluationPool pool(eros_model(), threads);
-  const std::string path = temp_path(name);
   evaluator::Evolution evolution(eros_model(), pool, s, path);
   REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
   return read_events(path);
@@ -54,7 +49,8 @@ std::vector<nlohmann::json> evolve(const evaluator::EvolutionSettings& s, int th
 }  // namespace
 
 TEST_CASE("events follow the documented shape: run, evaluations, generations, done") {
-  const auto events = evolve(small(), 2, "shape.jsonl");
+  const Dir dir("eros_evolution_test");
+  const auto events = evolve(small(), 2, dir.file("shape.jsonl"));
   REQUIRE(events.size() == 1 + 4 + 1 + 3 * (1 + 1) + 1);
   for (const auto& e : events) {
     CHECK(e["schema"] == evaluator::kEventSchema);
@@ -82,6 +78,7 @@ TEST_CASE("events follow the documented shape: run, evaluations, generations, do
 }
 
 TEST_CASE("every event has exactly the fields docs/events.md documents") {
+  const Dir dir("eros_evolution_test");
   // Parse the doc's tables: "### kind" then rows "| field | type | meaning |".
   std::map<std::string, std::set<std::string>> documented;
   std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
@@ -95,7 +92,7 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
     }
   }
   REQUIRE(documented.size() == 4);
-  const std::string path = temp_path("fields.jsonl");
+  const std::string path = dir.file("fields.jsonl");
   {
     evaluator::EvaluationPool pool(eros_model(), 2);
     evaluator::Evolution evolution(eros_model(), pool, small(), path);
@@ -114,19 +111,22 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
 }
 
 TEST_CASE("same seed, one or two threads: identical events apart from timing") {
-  CHECK(evolve(small(), 1, "t1.jsonl") == evolve(small(), 2, "t2.jsonl"));
+  const Dir dir("eros_evolution_test");
+  CHECK(evolve(small(), 1, dir.file("t1.jsonl")) == evolve(small(), 2, dir.file("t2.jsonl")));
 }
 
 TEST_CASE("four offspring per generation, one or two threads: identical events apart from timing") {
-  const auto one = evolve(small(4), 1, "o1.jsonl");
-  CHECK(one == evolve(small(4), 2, "o2.jsonl"));
+  const Dir dir("eros_evolution_test");
+  const auto one = evolve(small(4), 1, dir.file("o1.jsonl"));
+  CHECK(one == evolve(small(4), 2, dir.file("o2.jsonl")));
   CHECK(std::count_if(one.begin(), one.end(), [](const auto& e) { return e["event"] == "evaluation"; }) == 4 + 3 * 4);
 }
 
 TEST_CASE("several runs share one pool, each with its own seed") {
+  const Dir dir("eros_evolution_test");
   auto s = small();
   s.runs = 2;
-  const auto events = evolve(s, 2, "runs.jsonl");
+  const auto events = evolve(s, 2, dir.file("runs.jsonl"));
   CHECK(events[0]["seed"] == "9");
   CHECK(events[1]["seed"] == "10");
   auto single = small();
@@ -135,14 +135,15 @@ TEST_CASE("several runs share one pool, each with its own seed") {
   std::vector<nlohmann::json> from_pair, alone;
   for (auto e : events)
     if (e["event"] == "generation" && e["run_id"] == 1) from_pair.push_back(e["best_genome"]);
-  for (auto e : evolve(single, 1, "single10.jsonl"))
+  for (auto e : evolve(single, 1, dir.file("single10.jsonl")))
     if (e["event"] == "generation") alone.push_back(e["best_genome"]);
   CHECK(from_pair == alone);
 }
 
 TEST_CASE("an interrupted evolution resumes to the events of an unbroken one") {
-  const auto reference = evolve(small(), 2, "unbroken.jsonl");
-  const std::string path = temp_path("broken.jsonl");
+  const Dir dir("eros_evolution_test");
+  const auto reference = evolve(small(), 2, dir.file("unbroken.jsonl"));
+  const std::string path = dir.file("broken.jsonl");
   evaluator::EvaluationPool pool(eros_model(), 2);
   std::atomic<bool> stop{false};
   {
@@ -162,7 +163,8 @@ TEST_CASE("an interrupted evolution resumes to the events of an unbroken one") {
 }
 
 TEST_CASE("two writers cannot share one events file") {
-  const std::string path = temp_path("locked.jsonl");
+  const Dir dir("eros_evolution_test");
+  const std::string path = dir.file("locked.jsonl");
   evaluator::EventWriter first(path, 0);
   CHECK_THROWS_WITH(evaluator::EventWriter(path, 0), Catch::Contains("another process is writing"));
   first.write({{"event", "run"}});
@@ -170,7 +172,8 @@ TEST_CASE("two writers cannot share one events file") {
 }
 
 TEST_CASE("resume without a checkpoint is a clear error") {
+  const Dir dir("eros_evolution_test");
   evaluator::EvaluationPool pool(eros_model(), 1);
-  CHECK_THROWS_WITH(evaluator::Evolution::resume(eros_model(), pool, temp_path("never-written.jsonl")),
+  CHECK_THROWS_WITH(evaluator::Evolution::resume(eros_model(), pool, dir.file("never-written.jsonl")),
                     Catch::Contains("no checkpoint"));
 }

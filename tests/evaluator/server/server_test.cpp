@@ -87,7 +87,7 @@ std::string evaluate(const json& id, const std::vector<std::string>& genomes, co
 
 }  // namespace
 
-TEST_CASE("server: results are the episode's own, one per genome, then batch_done") {
+TEST_CASE("server: results are the episode's own, one per genome, then batch_done", "[e2e]") {
   eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate("first", {kGenomeA, kGenomeB, kGenomeA}, R"({"seconds":0.4,"v_target":0.3})"));
@@ -114,7 +114,7 @@ TEST_CASE("server: results are the episode's own, one per genome, then batch_don
   CHECK(by_index[1]["genome"][0] == 1.5);
 }
 
-TEST_CASE("server: bad lines get errors and the good request on the same connection still runs") {
+TEST_CASE("server: bad lines get errors and the good request on the same connection still runs", "[e2e]") {
   auto settings = small_settings();
   settings.max_line_bytes = 1024;
   eros::evaluator::Server server(eros::test::eros_model(), settings);
@@ -150,7 +150,7 @@ TEST_CASE("server: bad lines get errors and the good request on the same connect
   if (!saw_status) CHECK(client.receive()["type"] == "status");
 }
 
-TEST_CASE("server: two clients at once each get only their own responses") {
+TEST_CASE("server: two clients at once each get only their own responses", "[e2e]") {
   eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client a(server), b(server);
   a.send(evaluate("a", {kGenomeA, kGenomeB, kGenomeA}));
@@ -163,7 +163,7 @@ TEST_CASE("server: two clients at once each get only their own responses") {
   for (const json& line : from_b) CHECK(line["id"] == "b");
 }
 
-TEST_CASE("server: a client that disconnects mid-batch is cancelled and hurts nobody") {
+TEST_CASE("server: a client that disconnects mid-batch is cancelled and hurts nobody", "[e2e]") {
   eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   std::vector<std::string> many(20, kGenomeA);
   {
@@ -181,7 +181,7 @@ TEST_CASE("server: a client that disconnects mid-batch is cancelled and hurts no
   CHECK(status["evaluations_done"].get<int>() < 2 + 10);  // most of the 20 were skipped
 }
 
-TEST_CASE("server: shutdown finishes in-flight batches, answers them, refuses new work") {
+TEST_CASE("server: shutdown finishes in-flight batches, answers them, refuses new work", "[e2e]") {
   eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate(1, {kGenomeA, kGenomeB, kGenomeA, kGenomeB}));
@@ -205,7 +205,7 @@ TEST_CASE("server: shutdown finishes in-flight batches, answers them, refuses ne
   CHECK(server.shutting_down());
 }
 
-TEST_CASE("server: shutdown with in_flight cancel skips what has not started") {
+TEST_CASE("server: shutdown with in_flight cancel skips what has not started", "[e2e]") {
   eros::evaluator::Server server(eros::test::eros_model(), small_settings());
   Client client(server);
   client.send(evaluate(1, std::vector<std::string>(20, kGenomeA), R"({"seconds":1})"));
@@ -220,7 +220,7 @@ TEST_CASE("server: shutdown with in_flight cancel skips what has not started") {
   CHECK(static_cast<int>(lines.size()) == (completed - 1) + 2);  // the results after the first, batch_done, shutdown
 }
 
-TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-flight work") {
+TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-flight work", "[e2e]") {
   std::atomic<bool> terminate{false};
   auto settings = small_settings();
   eros::evaluator::Server server(eros::test::eros_model(), settings, &terminate);
@@ -234,7 +234,7 @@ TEST_CASE("server: the terminate flag (SIGTERM) shuts down after finishing in-fl
   CHECK(server.shutting_down());
 }
 
-TEST_CASE("server: a client may queue only so many batches; the rest get queue_full") {
+TEST_CASE("server: a client may queue only so many batches, and the rest get queue_full", "[e2e]") {
   auto settings = small_settings();
   settings.max_queued_batches = 2;
   eros::evaluator::Server server(eros::test::eros_model(), settings);
@@ -253,7 +253,8 @@ TEST_CASE("server: a client may queue only so many batches; the rest get queue_f
   CHECK(done == 6 - full);
 }
 
-TEST_CASE("server: a client that stops reading is dropped after the write timeout; others go on") {
+TEST_CASE("server: a client that stops reading is dropped after the write timeout, and others go on",
+          "[e2e][slow]") {
   auto settings = small_settings();
   settings.write_stall_timeout_s = 0.5;
   eros::evaluator::Server server(eros::test::eros_model(), settings);

@@ -10,13 +10,13 @@
 using namespace eros::cpg;
 
 namespace {
-// NETWORK.md §2's parameters, for which it reports the frequencies checked below.
+// The parameters of docs/paper.md §N2 (τ 0.24 s, τ′ 0.60 s); §N7–§N8 report the frequencies checked below.
 MatsuokaParameters network_doc_parameters() { return {0.24, 0.60, 2.5, 1.0}; }
 
 }  // namespace
 
-TEST_CASE("one Matsuoka pair with textbook parameters oscillates at the frequency NETWORK.md states") {
-  // Two neurons with mutual inhibition a = 1.546 (S1): NETWORK.md §7 simulates 0.572 Hz.
+TEST_CASE("one Matsuoka pair with textbook parameters oscillates at the frequency docs/paper.md §N7 states") {
+  // Two neurons with mutual inhibition a = 1.546 (S1): docs/paper.md §N7 simulates 0.572 Hz.
   const MatsuokaNetwork pair(2, {{0, 0, 1}, {0, 1, 0}}, network_doc_parameters());
   MatsuokaState state(pair, SynapseWeights{1.546, 0, 0, 0, 0, 0, 0});
   std::vector<double> theta;
@@ -32,7 +32,7 @@ TEST_CASE("one Matsuoka pair with textbook parameters oscillates at the frequenc
   CHECK(std::abs(damped.output(0) - damped.output(1)) < 1e-3);
 }
 
-TEST_CASE("the EROS network has the 62 links of NETWORK.md §4 in seven groups") {
+TEST_CASE("the EROS network has the 62 links of docs/paper.md §N4 in seven groups") {
   const MatsuokaNetwork net = MatsuokaNetwork::eros(network_doc_parameters());
   CHECK(net.neurons() == 28);
   CHECK(net.synapses().size() == 62);
@@ -46,7 +46,7 @@ TEST_CASE("the EROS network has the 62 links of NETWORK.md §4 in seven groups")
                                                         s.source == extensor(3) || s.source == extensor(4)));
 }
 
-TEST_CASE("the EROS network with the paper's best genome oscillates as NETWORK.md §8 reports") {
+TEST_CASE("the EROS network with the paper's best genome oscillates as docs/paper.md §N8 reports") {
   const MatsuokaNetwork net = MatsuokaNetwork::eros(network_doc_parameters());
   const CpgOscillation osc = analyse_cpg(net, kPaperBestWeights, 20.0);
   CHECK(osc.oscillates);

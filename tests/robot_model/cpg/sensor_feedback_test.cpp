@@ -27,7 +27,7 @@ TEST_CASE("Table 1 entry by entry, as the paper prints it") {
   }
 }
 
-TEST_CASE("Table 1 agrees with READING.md's reading of the joints") {
+TEST_CASE("Table 1 agrees with the joint reading of docs/paper.md §2") {
   // Every sole sensor of leg A (Sp_1..4) feeds hip-x 3 with +1 and knee 4 with −1; leg B
   // (Sp_5..8) joints 1 and 2. Front sensors push ankle-x up, right-side sensors ankle-y.
   for (int k = 1; k <= 4; ++k) {
