@@ -16,6 +16,9 @@ std::string validate(const WorldSettings& s) {
     why << "gravity_mps2 must be in [0, 100], got " << s.gravity_mps2;
   else if (!(std::isfinite(s.ground_friction) && s.ground_friction >= 0 && s.ground_friction <= 10))
     why << "ground_friction must be in [0, 10], got " << s.ground_friction;
+  else if (!(std::isfinite(s.ground_spinning_friction_m) && s.ground_spinning_friction_m >= 0 &&
+             s.ground_spinning_friction_m <= 1))
+    why << "ground_spinning_friction_m must be in [0, 1], got " << s.ground_spinning_friction_m;
   else if (s.collision_pool_size < 8 || s.collision_pool_size > 1 << 16)
     why << "collision_pool_size must be in [8, 65536], got " << s.collision_pool_size;
   return why.str();
@@ -39,6 +42,8 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   ground_ = std::make_unique<btCollisionObject>();
   ground_->setCollisionShape(ground_shape_.get());
   ground_->setFriction(static_cast<btScalar>(settings.ground_friction));
+  if (settings.ground_spinning_friction_m > 0)
+    ground_->setSpinningFriction(static_cast<btScalar>(settings.ground_spinning_friction_m));
   ground_->setRestitution(0);
   dynamics_->addCollisionObject(ground_.get(), btBroadphaseProxy::StaticFilter,
                                 btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);

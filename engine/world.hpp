@@ -21,6 +21,9 @@ struct WorldSettings {
   double gravity_mps2 = 9.81;       ///< magnitude, pointing to -z (m/s^2)
   double ground_friction = 1.0;     ///< ground's friction coefficient; a contact's is the product with the body's
   int collision_pool_size = 32;     ///< persistent-manifold and algorithm pools: small pools keep a world light
+  /// Torsional (spinning) friction of the ground's contacts, torque per newton of normal load
+  /// (m); a contact's is this times the body's friction. 0: point contacts, no twist resisted.
+  double ground_spinning_friction_m = 0;
 };
 
 /// Returns an empty string when the settings are usable, else what is wrong with them.

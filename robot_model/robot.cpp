@@ -94,6 +94,10 @@ std::string validate(const ServoSettings& s) {
     return "servo_kp_nm_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_kp_nm_per_rad);
   if (s.mode == ServoSettings::Mode::servo && !(positive(s.servo_kd_nms_per_rad) && s.servo_kd_nms_per_rad <= 1e6))
     return "servo_kd_nms_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_kd_nms_per_rad);
+  if (s.mode == ServoSettings::Mode::servo && !(positive(s.servo_ankle_kp_nm_per_rad) && s.servo_ankle_kp_nm_per_rad <= 1e6))
+    return "servo_ankle_kp_nm_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_ankle_kp_nm_per_rad);
+  if (s.mode == ServoSettings::Mode::servo && !(positive(s.servo_ankle_kd_nms_per_rad) && s.servo_ankle_kd_nms_per_rad <= 1e6))
+    return "servo_ankle_kd_nms_per_rad must be in (0, 1e6], got " + std::to_string(s.servo_ankle_kd_nms_per_rad);
   return {};
 }
 
@@ -202,7 +206,9 @@ void Robot::apply_servos() {
       continue;
     }
     if (servos_.mode == ServoSettings::Mode::servo) {
-      motors_[j]->set_pd_law(targets_[j], servos_.servo_kp_nm_per_rad, servos_.servo_kd_nms_per_rad);
+      const bool ankle = joints[j].name.find("ankle") != std::string::npos;
+      motors_[j]->set_pd_law(targets_[j], ankle ? servos_.servo_ankle_kp_nm_per_rad : servos_.servo_kp_nm_per_rad,
+                             ankle ? servos_.servo_ankle_kd_nms_per_rad : servos_.servo_kd_nms_per_rad);
       continue;
     }
     const double angle = body_->getJointPos(link);

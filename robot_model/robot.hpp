@@ -29,8 +29,10 @@ struct ServoSettings {
   double motor_gain_per_s = 30;        ///< motor: commanded joint speed = gain × position error (1/s)
   double pd_kp_nm_per_rad = 20;        ///< pd: stiffness (N·m/rad)
   double pd_kd_nms_per_rad = 0.05;     ///< pd: damping (N·m·s/rad)
-  double servo_kp_nm_per_rad = 20;     ///< servo: stiffness (N·m/rad)
-  double servo_kd_nms_per_rad = 0.7;   ///< servo: damping (N·m·s/rad)
+  double servo_kp_nm_per_rad = 20;     ///< servo: stiffness (N·m/rad), every joint but the ankles
+  double servo_kd_nms_per_rad = 0.7;   ///< servo: damping (N·m·s/rad), every joint but the ankles
+  double servo_ankle_kp_nm_per_rad = 20;    ///< servo: stiffness of the ankle pitch and roll joints
+  double servo_ankle_kd_nms_per_rad = 0.7;  ///< servo: their damping
 };
 
 std::string to_string(ServoSettings::Mode mode);

@@ -22,6 +22,7 @@ void fields(engine::WorldSettings& s, V&& visit) {
   visit("gravity_mps2", s.gravity_mps2, "m/s²: gravity, pointing to −z");
   visit("ground_friction", s.ground_friction, "ground friction coefficient (a contact's is the product with the body's)");
   visit("collision_pool_size", s.collision_pool_size, "persistent-manifold and algorithm pool size of a world");
+  visit("ground_spinning_friction_m", s.ground_spinning_friction_m, "m: torsional friction of a contact, torque per newton of load (0: none)");
 }
 
 template <class V>
@@ -32,6 +33,8 @@ void fields(robot_model::ServoSettings& s, V&& visit) {
   visit("pd_kd_nms_per_rad", s.pd_kd_nms_per_rad, "N·m·s/rad: pd damping");
   visit("servo_kp_nm_per_rad", s.servo_kp_nm_per_rad, "N·m/rad: servo stiffness");
   visit("servo_kd_nms_per_rad", s.servo_kd_nms_per_rad, "N·m·s/rad: servo damping");
+  visit("servo_ankle_kp_nm_per_rad", s.servo_ankle_kp_nm_per_rad, "N·m/rad: servo stiffness of the ankles");
+  visit("servo_ankle_kd_nms_per_rad", s.servo_ankle_kd_nms_per_rad, "N·m·s/rad: servo damping of the ankles");
 }
 
 template <class V>
