@@ -15,7 +15,8 @@ the step halved and the solver iterations doubled (distance of the default walk 
 Every episode goes through one `eros serve`. Writes agreement.json and agreement.md to
 --out and prints the table.
 
-    scripts/physics_agreement.py [--genomes 40] [--seed 7] [--out results/physics]
+    scripts/physics_agreement.py [--base @SETTINGS.json] [--reference 1:80]
+                                 [--candidates 1.25:80,2:40,4:20] [--genomes 40] [--seed 7] [--out DIR]
 """
 import argparse
 import json
@@ -34,16 +35,14 @@ def world(step_s, iterations):
     return {"world": {"time_step_s": step_s, "solver_iterations": iterations}}
 
 
-# Reference and candidates: episode settings overrides on top of the defaults.
-REFERENCE = ("1 ms / 50", world(0.001, 50))
-CANDIDATES = [
-    ("2 ms / 10", world(0.002, 10)),
-    ("2 ms / 20", world(0.002, 20)),
-    ("4 ms / 20", world(0.004, 20)),
-    ("5 ms / 20", world(0.005, 20)),
-    ("5 ms / 30", world(0.005, 30)),
-    ("8 ms / 30", world(0.008, 30)),
-]
+DEFAULT_REFERENCE = "1:50"
+DEFAULT_CANDIDATES = "2:10,2:20,4:20,5:20,5:30,8:30"
+
+
+def physics(spec):
+    """"STEP_MS:ITERATIONS" -> (label, world overrides)."""
+    step_ms, iterations = spec.split(":")
+    return f"{float(step_ms):g} ms / {int(iterations)}", world(float(step_ms) / 1000, int(iterations))
 
 
 def merge(a, b):
@@ -132,17 +131,30 @@ def main():
     p.add_argument("--genomes", type=int, default=40, help="sample size, the default and evolved bests included (default 40)")
     p.add_argument("--seed", type=int, default=7, help="of the random genomes (default 7)")
     p.add_argument("--threads", type=int, default=0, help="server threads (default: all cores)")
-    p.add_argument("--base", default="{}", help="episode settings overrides under every run, JSON (default none)")
+    p.add_argument("--base", default="{}",
+                   help="episode settings under every run, JSON inline or @FILE (default: none), e.g. "
+                        "@results/physics/servo_walk_round2.json")
+    p.add_argument("--reference", default=DEFAULT_REFERENCE, help="STEP_MS:ITERATIONS (default %(default)s)")
+    p.add_argument("--candidates", default=DEFAULT_CANDIDATES,
+                   help="STEP_MS:ITERATIONS,... (default %(default)s)")
     p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "physics"), help="output folder")
     args = p.parse_args()
     eroslib.require_eros(args.eros, "physics_agreement")
     if args.genomes < 7:
         sys.exit("physics_agreement: --genomes must be at least 7")
-    base = json.loads(args.base)
+    try:
+        if args.base.startswith("@"):
+            with open(args.base[1:]) as f:
+                base = json.load(f)
+        else:
+            base = json.loads(args.base)
+        ref_name, ref = physics(args.reference)
+        candidates = [physics(c) for c in args.candidates.split(",")]
+    except (ValueError, OSError) as e:
+        sys.exit(f"physics_agreement: {e}")
     genomes, names = sample(args.genomes, args.seed)
-    ref_name, ref = REFERENCE
     settings = [("reference " + ref_name, merge(base, ref)), ("refined (½ step, 2× iterations)", merge(base, refined(ref)))]
-    settings += [(name, merge(base, c)) for name, c in CANDIDATES]
+    settings += [(name, merge(base, c)) for name, c in candidates]
     with eroslib.Server(args.eros, threads=args.threads) as server:
         results = server.evaluate_many([(genomes, {"episode": s}) for _, s in settings])
     reference = results[0]
