@@ -180,6 +180,9 @@ Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings&
   if (servos_.mode != ServoSettings::Mode::pd) {
     for (int j = 0; j < n; ++j) {
       auto motor = std::make_unique<JointServo>(body_, j, joints[j].max_torque_nm, joints[j].max_speed_rad_s);
+      const bool ankle = joints[j].name.find("ankle") != std::string::npos;  // found once, not every step
+      pd_gains_.push_back(ankle ? PdGains{servos_.servo_ankle_kp_nm_per_rad, servos_.servo_ankle_kd_nms_per_rad}
+                                : PdGains{servos_.servo_kp_nm_per_rad, servos_.servo_kd_nms_per_rad});
       motors_.push_back(motor.get());
       world.add_constraint(std::move(motor));
     }
@@ -206,9 +209,7 @@ void Robot::apply_servos() {
       continue;
     }
     if (servos_.mode == ServoSettings::Mode::servo) {
-      const bool ankle = joints[j].name.find("ankle") != std::string::npos;
-      motors_[j]->set_pd_law(targets_[j], ankle ? servos_.servo_ankle_kp_nm_per_rad : servos_.servo_kp_nm_per_rad,
-                             ankle ? servos_.servo_ankle_kd_nms_per_rad : servos_.servo_kd_nms_per_rad);
+      motors_[j]->set_pd_law(targets_[j], pd_gains_[j].kp_nm_per_rad, pd_gains_[j].kd_nms_per_rad);
       continue;
     }
     const double angle = body_->getJointPos(link);

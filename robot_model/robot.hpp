@@ -106,7 +106,11 @@ class Robot {
   const RobotModel& model_;
   ServoSettings servos_;
   btMultiBody* body_ = nullptr;
-  std::vector<JointServo*> motors_;  ///< motor mode: one servo row per joint
+  std::vector<JointServo*> motors_;  ///< motor and servo modes: one servo row per joint
+  struct PdGains {
+    double kp_nm_per_rad, kd_nms_per_rad;
+  };
+  std::vector<PdGains> pd_gains_;    ///< servo mode: each joint's gains (the ankles have their own)
   std::vector<btMultiBodyLinkCollider*> colliders_;       ///< per model link
   std::vector<btMultiBodyLinkCollider*> foot_colliders_;  ///< per sole sensor
   std::vector<double> targets_;

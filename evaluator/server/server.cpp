@@ -268,8 +268,9 @@ void Server::handle(Session& session, const std::string& line) {
       why = validate(episode);
       if (why.empty() && episode.seconds > settings_.limits.max_seconds)
         why = "seconds must be at most the server's max_seconds (" + std::to_string(settings_.limits.max_seconds) + ")";
+      const WalkingProblem problem(episode.genes);
       for (std::size_t g = 0; g < evaluate.genomes.size() && why.empty(); ++g)
-        if (const std::string bad = WalkingProblem(episode.genes).check(evaluate.genomes[g]); !bad.empty())
+        if (const std::string bad = problem.check(evaluate.genomes[g]); !bad.empty())
           why = "genomes[" + std::to_string(g) + "]: " + bad;
     } catch (const std::invalid_argument& e) {
       why = e.what();
