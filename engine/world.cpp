@@ -6,12 +6,24 @@
 
 namespace eros::engine {
 
+std::string to_string(WorldSettings::Solver solver) {
+  return solver == WorldSettings::Solver::joint_space ? "joint_space" : "sequential_impulse";
+}
+
+std::optional<WorldSettings::Solver> solver_from(const std::string& name) {
+  for (const auto solver : {WorldSettings::Solver::sequential_impulse, WorldSettings::Solver::joint_space})
+    if (name == to_string(solver)) return solver;
+  return std::nullopt;
+}
+
 std::string validate(const WorldSettings& s) {
   std::ostringstream why;
   if (!(std::isfinite(s.time_step_s) && s.time_step_s > 0 && s.time_step_s <= 0.05))
     why << "time_step_s must be in (0, 0.05] s, got " << s.time_step_s;
   else if (s.solver_iterations < 1 || s.solver_iterations > 1000)
     why << "solver_iterations must be in [1, 1000], got " << s.solver_iterations;
+  else if (!(std::isfinite(s.solver_tolerance_ns) && s.solver_tolerance_ns >= 0 && s.solver_tolerance_ns <= 1))
+    why << "solver_tolerance_ns must be in [0, 1] N·s, got " << s.solver_tolerance_ns;
   else if (!(std::isfinite(s.gravity_mps2) && s.gravity_mps2 >= 0 && s.gravity_mps2 <= 100))
     why << "gravity_mps2 must be in [0, 100], got " << s.gravity_mps2;
   else if (!(std::isfinite(s.ground_friction) && s.ground_friction >= 0 && s.ground_friction <= 10))
@@ -32,7 +44,13 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
-  solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  if (settings.solver == WorldSettings::Solver::joint_space) {
+    auto solver = std::make_unique<JointSpaceSolver>(settings.solver_iterations, settings.solver_tolerance_ns);
+    joint_space_solver_ = solver.get();
+    solver_ = std::move(solver);
+  } else {
+    solver_ = std::make_unique<btMultiBodyConstraintSolver>();
+  }
   dynamics_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
                                                          collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity_mps2)));
@@ -61,6 +79,10 @@ void World::step() {
   const auto dt = static_cast<btScalar>(settings_.time_step_s);
   dynamics_->stepSimulation(dt, 0, dt);  // exactly one fixed step
   ++steps_;
+}
+
+const JointSpaceSolverStats* World::joint_space_stats() const {
+  return joint_space_solver_ ? &joint_space_solver_->stats() : nullptr;
 }
 
 btCollisionShape* World::own(std::unique_ptr<btCollisionShape> shape) {

@@ -3,6 +3,7 @@
 // everything added to it, and contact-force queries. Nothing here knows about EROS.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,11 +14,20 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
+#include "engine/joint_space_solver.hpp"
+
 namespace eros::engine {
 
 struct WorldSettings {
+  /// sequential_impulse: Bullet's solver, every servo and contact a row, a fixed number of
+  /// iterations. joint_space: servos folded into the mass matrix, contacts iterated until
+  /// converged (engine/joint_space_solver.hpp; the servos must follow a PD law).
+  enum class Solver { sequential_impulse, joint_space };
+
   double time_step_s = 0.001;       ///< fixed physics step (s)
-  int solver_iterations = 10;       ///< sequential-impulse iterations per step
+  Solver solver = Solver::sequential_impulse;
+  int solver_iterations = 10;       ///< sequential-impulse iterations per step; joint_space: the cap on contact sweeps
+  double solver_tolerance_ns = 1e-9;  ///< joint_space: contact sweeps stop when no impulse changes by more (N·s)
   double gravity_mps2 = 9.81;       ///< magnitude, pointing to -z (m/s^2)
   double ground_friction = 1.0;     ///< ground's friction coefficient; a contact's is the product with the body's
   int collision_pool_size = 32;     ///< persistent-manifold and algorithm pools: small pools keep a world light
@@ -25,6 +35,10 @@ struct WorldSettings {
   /// (m); a contact's is this times the body's friction. 0: point contacts, no twist resisted.
   double ground_spinning_friction_m = 0;
 };
+
+std::string to_string(WorldSettings::Solver solver);
+/// nullopt for a name that is not a solver.
+std::optional<WorldSettings::Solver> solver_from(const std::string& name);
 
 /// Returns an empty string when the settings are usable, else what is wrong with them.
 std::string validate(const WorldSettings& settings);
@@ -61,6 +75,9 @@ class World {
 
   const btCollisionObject& ground() const { return *ground_; }
 
+  /// The joint-space solver's counters; nullptr under the sequential-impulse solver.
+  const JointSpaceSolverStats* joint_space_stats() const;
+
   /// Contact points of `body` with the ground after the last step (none before the first).
   std::vector<GroundContact> ground_contacts(const btCollisionObject& body) const;
   /// Appends instead of allocating: for use in the per-step loop.
@@ -73,6 +90,7 @@ class World {
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
+  JointSpaceSolver* joint_space_solver_ = nullptr;  ///< solver_ when it is one
   std::unique_ptr<btMultiBodyDynamicsWorld> dynamics_;
   std::unique_ptr<btCollisionShape> ground_shape_;
   std::unique_ptr<btCollisionObject> ground_;

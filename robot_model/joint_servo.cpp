@@ -25,6 +25,12 @@ void JointServo::set_pd_law(double target_rad, double kp_nm_per_rad, double kd_n
   kd_nms_per_rad_ = kd_nms_per_rad;
 }
 
+bool JointServo::pd_law(engine::PdServoLaw& out) const {
+  if (law_ != Law::pd) return false;
+  out = {m_linkA, target_rad_, kp_nm_per_rad_, kd_nms_per_rad_, max_torque_nm_, max_speed_rad_s_};
+  return true;
+}
+
 void JointServo::finalizeMultiDof() {
   allocateJacobiansMultiDof();
   // The row's Jacobian picks the joint's speed out of the body's velocity vector (6 base dofs first).

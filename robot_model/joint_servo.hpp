@@ -13,9 +13,11 @@
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 
+#include "engine/pd_servo.hpp"
+
 namespace eros::robot_model {
 
-class JointServo final : public btMultiBodyConstraint {
+class JointServo final : public btMultiBodyConstraint, public engine::PdServo {
  public:
   enum class Law { velocity, pd };
 
@@ -32,6 +34,9 @@ class JointServo final : public btMultiBodyConstraint {
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
   void debugDraw(btIDebugDraw*) override {}
+
+  // engine::PdServo: the law for a solver that folds it into the mass matrix.
+  bool pd_law(engine::PdServoLaw& out) const override;
 
  private:
   Law law_ = Law::velocity;

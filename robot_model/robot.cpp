@@ -110,6 +110,8 @@ Tilt tilt_of(const Eigen::Matrix3d& r) {
 Robot::Robot(engine::World& world, const RobotModel& model, const ServoSettings& servos, const Placement& placement)
     : world_(world), model_(model), servos_(servos) {
   if (const std::string why = validate(servos); !why.empty()) throw std::invalid_argument("servo settings: " + why);
+  if (world.settings().solver == engine::WorldSettings::Solver::joint_space && servos.mode != ServoSettings::Mode::servo)
+    throw std::invalid_argument("servo settings: the joint-space solver needs mode servo");
   const auto& links = model.links();
   const auto& joints = model.joints();
   const int n = static_cast<int>(joints.size());

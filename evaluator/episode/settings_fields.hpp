@@ -18,7 +18,9 @@ namespace eros::evaluator {
 template <class V>
 void fields(engine::WorldSettings& s, V&& visit) {
   visit("time_step_s", s.time_step_s, "s: fixed physics step");
-  visit("solver_iterations", s.solver_iterations, "sequential-impulse iterations per step");
+  visit("solver", s.solver, "\"sequential_impulse\" (Bullet's, servo and contact rows) or \"joint_space\" (servos in the mass matrix, contacts converged; needs servos.mode \"servo\")");
+  visit("solver_iterations", s.solver_iterations, "sequential-impulse iterations per step; joint_space: the most contact sweeps");
+  visit("solver_tolerance_ns", s.solver_tolerance_ns, "N·s: joint_space contact sweeps stop when no impulse changes by more");
   visit("gravity_mps2", s.gravity_mps2, "m/s²: gravity, pointing to −z");
   visit("ground_friction", s.ground_friction, "ground friction coefficient (a contact's is the product with the body's)");
   visit("collision_pool_size", s.collision_pool_size, "persistent-manifold and algorithm pool size of a world");

@@ -15,11 +15,13 @@ Json value_of(double v) { return v; }
 Json value_of(int v) { return v; }
 Json value_of(bool v) { return v; }
 Json value_of(robot_model::ServoSettings::Mode v) { return robot_model::to_string(v); }
+Json value_of(engine::WorldSettings::Solver v) { return engine::to_string(v); }
 
 const char* kind_of(double) { return "number"; }
 const char* kind_of(int) { return "integer"; }
 const char* kind_of(bool) { return "boolean"; }
 const char* kind_of(robot_model::ServoSettings::Mode) { return "text"; }
+const char* kind_of(engine::WorldSettings::Solver) { return "text"; }
 
 void assign(const std::string& path, const Json& value, double& field) {
   if (!value.is_number()) throw std::invalid_argument("settings field '" + path + "' must be a number");
@@ -42,6 +44,12 @@ void assign(const std::string& path, const Json& value, robot_model::ServoSettin
   const auto mode = value.is_string() ? robot_model::servo_mode_from(value.get<std::string>()) : std::nullopt;
   if (!mode) throw std::invalid_argument("settings field '" + path + "' must be \"motor\", \"pd\" or \"servo\"");
   field = *mode;
+}
+
+void assign(const std::string& path, const Json& value, engine::WorldSettings::Solver& field) {
+  const auto solver = value.is_string() ? engine::solver_from(value.get<std::string>()) : std::nullopt;
+  if (!solver) throw std::invalid_argument("settings field '" + path + "' must be \"sequential_impulse\" or \"joint_space\"");
+  field = *solver;
 }
 
 // Writes every field of a registry into one JSON object.

@@ -29,6 +29,8 @@ std::string validate(const StandSettings& s) {
     return "seconds must be in (0, 3600], got " + std::to_string(s.seconds);
   if (std::string why = engine::validate(s.world); !why.empty()) return why;
   if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
+  if (s.world.solver == engine::WorldSettings::Solver::joint_space && s.servos.mode != robot_model::ServoSettings::Mode::servo)
+    return "world.solver \"joint_space\" needs servos.mode \"servo\" (its servos are PD laws in the mass matrix)";
   return validate(s.fall);
 }
 

@@ -59,6 +59,7 @@ Json changed(const Json& j) {
   if (j.is_number_integer()) return j.get<long long>() + 3;
   if (j.is_number()) return j.get<double>() * 1.5 + 0.25;
   if (j == "motor") return "pd";
+  if (j == "sequential_impulse") return "joint_space";
   throw std::logic_error("a settings leaf of an unknown kind: " + j.dump());
 }
 

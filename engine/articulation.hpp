@@ -1,0 +1,53 @@
+#pragma once
+// Dense joint-space quantities of a Bullet multibody at its current pose: the mass matrix
+// and the Jacobian rows of points and directions, in Bullet's velocity coordinates (base
+// angular velocity and base centre-of-mass velocity in the world frame, then one speed
+// per joint degree of freedom). Bullet itself never forms either; a solver that treats the
+// joint servos implicitly needs both.
+
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+namespace eros::engine {
+
+class Articulation {
+ public:
+  /// Reads the body's structure. Revolute, prismatic and fixed joints only (throws
+  /// std::invalid_argument otherwise).
+  explicit Articulation(const btMultiBody& body);
+
+  int dofs() const { return dofs_; }  ///< 6 + the joints' degrees of freedom
+
+  /// Reads the pose from the links' cached world transforms (Bullet's forwardKinematics
+  /// must have run, as it has inside a world step before the constraint solver).
+  void update();
+
+  /// Adds the mass matrix M to `out` (dofs × dofs, row-major; both triangles).
+  void add_mass_matrix(double* out) const;
+
+  /// Writes into `row` (dofs) the Jacobian of `linear`·v(point) + `angular`·ω of body
+  /// `link` (−1: the base), times `sign`, added to what is there: J·u is that velocity.
+  void add_jacobian_row(int link, const btVector3& point, const btVector3& linear, const btVector3& angular,
+                        double sign, double* row) const;
+
+ private:
+  struct Joint {
+    int parent;  ///< −1: the base
+    int column;  ///< velocity index of its degree of freedom, −1 for a fixed joint
+    bool prismatic;
+  };
+  struct Frame {
+    btVector3 com;    ///< centre of mass, world (m)
+    btVector3 axis;   ///< joint axis, world
+    btVector3 pivot;  ///< a point on the joint axis, world (m)
+    btMatrix3x3 inertia_world;
+  };
+  const btMultiBody& body_;
+  int dofs_;
+  std::vector<Joint> joints_;
+  std::vector<Frame> frames_;  ///< index 0: the base; link l at l + 1
+  std::vector<double> mass_;   ///< same indexing
+};
+
+}  // namespace eros::engine
