@@ -6,13 +6,18 @@
 namespace eros::engine {
 namespace {
 
-constexpr int kMaxChainColumns = 64;  // 6 base columns and the joints from a link to the base
+constexpr int kMaxBodies = 128;  // the base and its links
+constexpr int kMaxDofs = 6 + 128;
 
 }  // namespace
 
-Articulation::Articulation(const btMultiBody& body) : body_(body), dofs_(6 + body.getNumDofs()) {
+Articulation::Articulation(const btMultiBody& body)
+    : body_(body), dofs_(6 + body.getNumDofs()), fixed_base_(body.hasFixedBase()) {
   const int links = body.getNumLinks();
+  if (links + 1 > kMaxBodies || dofs_ > kMaxDofs) throw std::invalid_argument("articulation: more than 127 links");
   joints_.resize(links);
+  dof_parents_.assign(dofs_, -1);
+  for (int d = 1; d < 6; ++d) dof_parents_[d] = fixed_base_ ? -1 : d - 1;
   for (int l = 0; l < links; ++l) {
     const btMultibodyLink& link = body.getLink(l);
     Joint& joint = joints_[l];
@@ -25,9 +30,11 @@ Articulation::Articulation(const btMultiBody& body) : body_(body), dofs_(6 + bod
     else
       throw std::invalid_argument("articulation: link " + std::to_string(l) +
                                   " has a joint that is not revolute, prismatic or fixed");
-    int depth = 0;
-    for (int a = l; a != -1; a = body.getLink(a).m_parent) ++depth;
-    if (6 + depth > kMaxChainColumns) throw std::invalid_argument("articulation: the chain of links is too deep");
+    if (joint.column >= 0) {
+      int ancestor = joint.parent;
+      while (ancestor != -1 && joints_[ancestor].column < 0) ancestor = joints_[ancestor].parent;
+      dof_parents_[joint.column] = ancestor != -1 ? joints_[ancestor].column : (fixed_base_ ? -1 : 5);
+    }
   }
   frames_.resize(links + 1);
   mass_.resize(links + 1);
@@ -60,44 +67,76 @@ void Articulation::update() {
 }
 
 void Articulation::add_mass_matrix(double* out) const {
-  // M = Σ_bodies m·Jvᵀ·Jv + Jωᵀ·I·Jω over the columns that move each body: its chain to the base.
-  int columns[kMaxChainColumns];
-  btVector3 jv[kMaxChainColumns], jw[kMaxChainColumns], inertia_jw[kMaxChainColumns];
+  // The composite-rigid-body algorithm with every spatial quantity about the world origin, so
+  // that composites add without transforms: a body's spatial inertia there is
+  //   [[Ī, [h]×], [−[h]×, m]],  Ī = I_c + m·(|c|²·1 − c·cᵀ),  h = m·c,
+  // and M_ij = S_iᵀ·I_j·S_j for the motion axes S (angular, linear at the origin) of index i
+  // and of its descendant j, I_j the composite inertia of everything j moves.
+  struct Composite {
+    btMatrix3x3 rotational;
+    btVector3 first_moment;
+    double mass;
+  };
+  const int bodies = static_cast<int>(frames_.size());
+  Composite composite[kMaxBodies];
+  for (int b = 0; b < bodies; ++b) {
+    const btVector3& c = frames_[b].com;
+    const double m = mass_[b];
+    btMatrix3x3 parallel(c.dot(c), 0, 0, 0, c.dot(c), 0, 0, 0, c.dot(c));
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) parallel[r][q] -= c[r] * c[q];
+    composite[b] = {frames_[b].inertia_world + parallel * m, c * m, m};
+  }
+  for (int b = bodies - 1; b >= 1; --b) {  // children come after their parents
+    const int parent = joints_[b - 1].parent + 1;
+    composite[parent].rotational += composite[b].rotational;
+    composite[parent].first_moment += composite[b].first_moment;
+    composite[parent].mass += composite[b].mass;
+  }
+  // Motion axes of every velocity index, and the body whose subtree each one moves.
+  btVector3 angular[kMaxDofs], linear[kMaxDofs];
+  int moves[kMaxDofs];
   const btVector3 axes[3] = {btVector3(1, 0, 0), btVector3(0, 1, 0), btVector3(0, 0, 1)};
   const btVector3 zero(0, 0, 0);
-  for (int b = 0; b < static_cast<int>(frames_.size()); ++b) {
-    const Frame& frame = frames_[b];
-    const btVector3 from_base = frame.com - frames_[0].com;
-    int k = 0;
-    for (int i = 0; i < 3; ++i) columns[k] = i, jw[k] = axes[i], jv[k] = axes[i].cross(from_base), ++k;
-    for (int i = 0; i < 3; ++i) columns[k] = 3 + i, jw[k] = zero, jv[k] = axes[i], ++k;
-    for (int l = b - 1; l != -1; l = joints_[l].parent) {
-      if (joints_[l].column < 0) continue;
-      const Frame& joint = frames_[l + 1];
-      columns[k] = joints_[l].column;
-      if (joints_[l].prismatic)
-        jw[k] = zero, jv[k] = joint.axis;
-      else
-        jw[k] = joint.axis, jv[k] = joint.axis.cross(frame.com - joint.pivot);
-      ++k;
-    }
-    for (int q = 0; q < k; ++q) inertia_jw[q] = frame.inertia_world * jw[q];
-    const double mass = mass_[b];
-    for (int p = 0; p < k; ++p)
-      for (int q = 0; q <= p; ++q) {
-        const double entry = mass * jv[p].dot(jv[q]) + jw[p].dot(inertia_jw[q]);
-        out[columns[p] * dofs_ + columns[q]] += entry;
-        if (q != p) out[columns[q] * dofs_ + columns[p]] += entry;
-      }
+  const btVector3& base_com = frames_[0].com;
+  for (int i = 0; i < 3; ++i) {
+    angular[i] = axes[i], linear[i] = base_com.cross(axes[i]), moves[i] = 0;  // v_O = v_c + c × ω
+    angular[3 + i] = zero, linear[3 + i] = axes[i], moves[3 + i] = 0;
   }
+  for (int l = 0; l < static_cast<int>(joints_.size()); ++l) {
+    const int column = joints_[l].column;
+    if (column < 0) continue;
+    const Frame& frame = frames_[l + 1];
+    moves[column] = l + 1;
+    if (joints_[l].prismatic)
+      angular[column] = zero, linear[column] = frame.axis;
+    else
+      angular[column] = frame.axis, linear[column] = frame.pivot.cross(frame.axis);
+  }
+  const int first = fixed_base_ ? 6 : 0;
+  for (int j = first; j < dofs_; ++j) {
+    const Composite& inertia = composite[moves[j]];
+    const btVector3 force_angular = inertia.rotational * angular[j] + inertia.first_moment.cross(linear[j]);
+    const btVector3 force_linear = linear[j] * inertia.mass - inertia.first_moment.cross(angular[j]);
+    out[j * dofs_ + j] += angular[j].dot(force_angular) + linear[j].dot(force_linear);
+    for (int i = dof_parents_[j]; i != -1; i = dof_parents_[i]) {
+      const double entry = angular[i].dot(force_angular) + linear[i].dot(force_linear);
+      out[j * dofs_ + i] += entry;
+      out[i * dofs_ + j] += entry;
+    }
+  }
+  if (fixed_base_)
+    for (int i = 0; i < 6; ++i) out[i * dofs_ + i] += 1;
 }
 
 void Articulation::add_jacobian_row(int link, const btVector3& point, const btVector3& linear, const btVector3& angular,
                                     double sign, double* row) const {
   // v(point) = v_base + ω_base × (point − c_base) + Σ joints a·q̇ × (point − pivot), ω = ω_base + Σ a·q̇.
-  const btVector3 base_angular = (point - frames_[0].com).cross(linear) + angular;
-  for (int i = 0; i < 3; ++i) row[i] += sign * base_angular[i];
-  for (int i = 0; i < 3; ++i) row[3 + i] += sign * linear[i];
+  if (!fixed_base_) {
+    const btVector3 base_angular = (point - frames_[0].com).cross(linear) + angular;
+    for (int i = 0; i < 3; ++i) row[i] += sign * base_angular[i];
+    for (int i = 0; i < 3; ++i) row[3 + i] += sign * linear[i];
+  }
   for (int l = link; l != -1; l = joints_[l].parent) {
     if (joints_[l].column < 0) continue;
     const Frame& joint = frames_[l + 1];

@@ -18,16 +18,23 @@ class Articulation {
   explicit Articulation(const btMultiBody& body);
 
   int dofs() const { return dofs_; }  ///< 6 + the joints' degrees of freedom
+  bool fixed_base() const { return fixed_base_; }
+  /// The velocity index each index hangs from (−1: a root): the base's six in a chain, then
+  /// each joint from its nearest moving ancestor. Always smaller than the index itself, so
+  /// M factors along this tree without fill (engine/joint_space_solver.cpp).
+  const std::vector<int>& dof_parents() const { return dof_parents_; }
 
   /// Reads the pose from the links' cached world transforms (Bullet's forwardKinematics
   /// must have run, as it has inside a world step before the constraint solver).
   void update();
 
-  /// Adds the mass matrix M to `out` (dofs × dofs, row-major; both triangles).
+  /// Adds the mass matrix M to `out` (dofs × dofs, row-major; both triangles). A fixed base's
+  /// six rows and columns are the identity, uncoupled.
   void add_mass_matrix(double* out) const;
 
   /// Writes into `row` (dofs) the Jacobian of `linear`·v(point) + `angular`·ω of body
-  /// `link` (−1: the base), times `sign`, added to what is there: J·u is that velocity.
+  /// `link` (−1: the base), times `sign`, added to what is there: J·u is that velocity. A
+  /// fixed base's columns stay zero.
   void add_jacobian_row(int link, const btVector3& point, const btVector3& linear, const btVector3& angular,
                         double sign, double* row) const;
 
@@ -45,6 +52,8 @@ class Articulation {
   };
   const btMultiBody& body_;
   int dofs_;
+  bool fixed_base_;
+  std::vector<int> dof_parents_;
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;  ///< index 0: the base; link l at l + 1
   std::vector<double> mass_;   ///< same indexing

@@ -14,46 +14,64 @@ namespace {
 
 constexpr int kMaxActiveSetPasses = 8;
 
-// In-place Cholesky factor of a symmetric positive-definite n × n row-major matrix: its lower
-// triangle becomes L with A = L·Lᵀ. False when A is not positive definite.
-bool cholesky(double* a, int n) {
-  for (int j = 0; j < n; ++j) {
-    double* row_j = a + j * n;
-    double diagonal = row_j[j];
-    for (int k = 0; k < j; ++k) diagonal -= row_j[k] * row_j[k];
-    if (!(diagonal > 0)) return false;
-    diagonal = std::sqrt(diagonal);
-    row_j[j] = diagonal;
-    for (int i = j + 1; i < n; ++i) {
-      double* row_i = a + i * n;
-      double sum = row_i[j];
-      for (int k = 0; k < j; ++k) sum -= row_i[k] * row_j[k];
-      row_i[j] = sum / diagonal;
+// M = Lᵀ·L with L lower triangular and, row by row, nonzero only at the row's ancestors in
+// the tree of velocity indices (each ancestor index smaller than its descendant's): the
+// factorisation of Featherstone's "Rigid Body Dynamics Algorithms", §6.5, which makes no
+// fill, so it and its solves cost the depth of the tree, not its size. In place on the
+// lower triangle of a row-major n × n matrix; false when M is not positive definite.
+bool tree_factor(double* a, const TreeIndex& tree) {
+  const int n = tree.size();
+  for (int k = n - 1; k >= 0; --k) {
+    double* row_k = a + static_cast<std::ptrdiff_t>(k) * n;
+    if (!(row_k[k] > 0)) return false;
+    row_k[k] = std::sqrt(row_k[k]);
+    const auto [first, last] = tree.ancestors(k);
+    for (const int* i = first; i != last; ++i) row_k[*i] /= row_k[k];
+    for (const int* i = first; i != last; ++i) {
+      double* row_i = a + static_cast<std::ptrdiff_t>(*i) * n;
+      row_i[*i] -= row_k[*i] * row_k[*i];
+      const auto [up_first, up_last] = tree.ancestors(*i);
+      for (const int* j = up_first; j != up_last; ++j) row_i[*j] -= row_k[*i] * row_k[*j];
     }
   }
   return true;
 }
 
-void solve_lower(const double* l, int n, double* x) {  // x ← L⁻¹·x
-  for (int i = 0; i < n; ++i) {
-    const double* row = l + i * n;
-    double sum = x[i];
-    for (int k = 0; k < i; ++k) sum -= row[k] * x[k];
-    x[i] = sum / row[i];
+void tree_solve_transposed(const double* l, const TreeIndex& tree, double* x) {  // x ← L⁻ᵀ·x
+  const int n = tree.size();
+  for (int k = n - 1; k >= 0; --k) {
+    if (x[k] == 0) continue;  // nothing to carry up: a contact row touches only its own chain
+    const double* row = l + static_cast<std::ptrdiff_t>(k) * n;
+    const double xk = x[k] /= row[k];
+    const auto [first, last] = tree.ancestors(k);
+    for (const int* i = first; i != last; ++i) x[*i] -= row[*i] * xk;
   }
 }
 
-void solve_upper(const double* l, int n, double* x) {  // x ← L⁻ᵀ·x
-  for (int i = n - 1; i >= 0; --i) {
-    x[i] /= l[i * n + i];
-    for (int k = 0; k < i; ++k) x[k] -= l[i * n + k] * x[i];
+void tree_solve(const double* l, const TreeIndex& tree, double* x) {  // x ← L⁻¹·x
+  const int n = tree.size();
+  for (int k = 0; k < n; ++k) {
+    const double* row = l + static_cast<std::ptrdiff_t>(k) * n;
+    double sum = x[k];
+    const auto [first, last] = tree.ancestors(k);
+    for (const int* i = first; i != last; ++i) sum -= row[*i] * x[*i];
+    x[k] = sum / row[k];
   }
 }
 
 double dot(const double* a, const double* b, int n) {
-  double sum = 0;
-  for (int i = 0; i < n; ++i) sum += a[i] * b[i];
-  return sum;
+  // Four running sums: independent chains the processor overlaps (the order is fixed, so
+  // the result is the same on every run).
+  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  for (; i < n; ++i) s0 += a[i] * b[i];
+  return (s0 + s1) + (s2 + s3);
 }
 
 btMultiBody* multibody_of(const btCollisionObject* object) {
@@ -74,11 +92,20 @@ JointSpaceSolver::JointSpaceSolver(int max_sweeps, double tolerance_ns)
   if (!(tolerance_ns >= 0)) throw std::invalid_argument("joint-space solver: tolerance_ns must be >= 0");
 }
 
-Articulation& JointSpaceSolver::articulation_of(const btMultiBody& body) {
-  for (auto& [key, articulation] : articulations_)
-    if (key == &body) return articulation;
-  articulations_.emplace_back(&body, Articulation(body));
-  return articulations_.back().second;
+TreeIndex::TreeIndex(const std::vector<int>& parents) : start_(parents.size() + 1, 0) {
+  for (std::size_t k = 0; k < parents.size(); ++k) {
+    for (int a = parents[k]; a != -1; a = parents[a]) ancestors_.push_back(a);
+    start_[k + 1] = static_cast<int>(ancestors_.size());
+  }
+}
+
+JointSpaceSolver::BodyCache& JointSpaceSolver::cache_of(const btMultiBody& body) {
+  for (BodyCache& cache : bodies_)
+    if (cache.body == &body) return cache;
+  Articulation articulation(body);
+  TreeIndex tree(articulation.dof_parents());
+  bodies_.push_back({&body, std::move(articulation), std::move(tree), {}});
+  return bodies_.back();
 }
 
 void JointSpaceSolver::solveMultiBodyGroup(btCollisionObject**, int, btPersistentManifold** manifolds, int numManifolds,
@@ -109,7 +136,7 @@ void JointSpaceSolver::add_contact_rows(btMultiBody& body, btPersistentManifold&
   const btMultiBodyLinkCollider* b = btMultiBodyLinkCollider::upcast(manifold.getBody1());
   const bool on_a = a && a->m_multiBody == &body, on_b = b && b->m_multiBody == &body;
   if (!on_a && !on_b) return;
-  const Articulation& articulation = articulation_of(body);
+  const Articulation& articulation = cache_of(body).articulation;
   const int dofs = articulation.dofs();
   const double h = info.m_timeStep;
   for (int p = 0; p < manifold.getNumContacts(); ++p) {
@@ -149,6 +176,7 @@ void JointSpaceSolver::add_contact_rows(btMultiBody& body, btPersistentManifold&
 int JointSpaceSolver::gauss_seidel(int rows) {
   const double* A = delassus_.data();
   double* lambda = impulse_.data();
+  stats_.contact_rows += rows;
   int sweep = 0;
   while (sweep < max_sweeps_) {
     ++sweep;
@@ -188,7 +216,8 @@ int JointSpaceSolver::gauss_seidel(int rows) {
 
 void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** manifolds, int numManifolds,
                                   btMultiBodyConstraint** constraints, int numConstraints, const btContactSolverInfo& info) {
-  Articulation& articulation = articulation_of(body);
+  BodyCache& cache = cache_of(body);
+  Articulation& articulation = cache.articulation;
   articulation.update();
   const int dofs = articulation.dofs();
   const double h = info.m_timeStep;
@@ -202,7 +231,11 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
   servos_.clear();
   for (int c = 0; c < numConstraints; ++c) {
     if (constraints[c]->getMultiBodyA() != &body) continue;
-    const auto* servo = dynamic_cast<const PdServo*>(constraints[c]);
+    // The cast, once per constraint: the world passes the same constraints every step.
+    if (cache.servos.size() <= static_cast<std::size_t>(c)) cache.servos.resize(c + 1, {nullptr, nullptr});
+    if (cache.servos[c].first != constraints[c])
+      cache.servos[c] = {constraints[c], dynamic_cast<const PdServo*>(constraints[c])};
+    const PdServo* servo = cache.servos[c].second;
     PdServoLaw law;
     if (!servo || !servo->pd_law(law))
       throw std::invalid_argument("joint-space solver: a multibody constraint that is not a PD servo");
@@ -223,7 +256,6 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
   bias_.resize(rows);
   impulse_.resize(rows);
   velocity_.resize(dofs);
-  scratch_.resize(dofs);
   // Warm start from the last step's impulses (torsion from zero: a manifold point keeps none).
   for (const Contact& contact : contacts_) {
     impulse_[contact.row] = contact.point->m_appliedImpulse;
@@ -245,31 +277,33 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
         velocity_[servo.column] += servo.saturated * servo.max_impulse;
       }
     }
-    if (!cholesky(factor_.data(), dofs))
+    const TreeIndex& tree = cache.tree;
+    if (!tree_factor(factor_.data(), tree))
       throw std::runtime_error("joint-space solver: the mass matrix is not positive definite");
-    solve_lower(factor_.data(), dofs, velocity_.data());
-    solve_upper(factor_.data(), dofs, velocity_.data());  // the velocity without contact impulses
+    tree_solve_transposed(factor_.data(), tree, velocity_.data());  // w = L⁻ᵀ·rhs
     if (rows > 0) {
-      // With Y = L⁻¹·Jᵀ the contacts' Delassus matrix is Yᵀ·Y and an impulse λ moves u by L⁻ᵀ·Y·λ.
+      // With Z = L⁻ᵀ·Jᵀ the contacts' Delassus matrix is Zᵀ·Z, their velocity with no
+      // impulse Zᵀ·w, and an impulse λ moves u to L⁻¹·(w + Z·λ).
       for (int r = 0; r < rows; ++r) {
-        double* y = reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs;
-        std::copy_n(jacobian_.data() + static_cast<std::ptrdiff_t>(r) * dofs, dofs, y);
-        solve_lower(factor_.data(), dofs, y);
-        bias_[r] = dot(jacobian_.data() + static_cast<std::ptrdiff_t>(r) * dofs, velocity_.data(), dofs);
+        double* z = reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs;
+        std::copy_n(jacobian_.data() + static_cast<std::ptrdiff_t>(r) * dofs, dofs, z);
+        tree_solve_transposed(factor_.data(), tree, z);
+        bias_[r] = dot(z, velocity_.data(), dofs);
       }
-      for (int r = 0; r < rows; ++r)
-        for (int c = 0; c <= r; ++c)
-          delassus_[r * rows + c] = delassus_[c * rows + r] =
-              dot(reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs, reduced_.data() + static_cast<std::ptrdiff_t>(c) * dofs, dofs);
+      for (int r = 0; r < rows; ++r) {
+        const double* zr = reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs;
+        for (int c = 0; c <= r; ++c) {
+          const double* zc = reduced_.data() + static_cast<std::ptrdiff_t>(c) * dofs;
+          delassus_[r * rows + c] = delassus_[c * rows + r] = dot(zr, zc, dofs);
+        }
+      }
       stats_.sweeps += gauss_seidel(rows);
-      std::fill(scratch_.begin(), scratch_.end(), 0.0);
       for (int r = 0; r < rows; ++r) {
-        const double* y = reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs;
-        for (int d = 0; d < dofs; ++d) scratch_[d] += impulse_[r] * y[d];
+        const double* z = reduced_.data() + static_cast<std::ptrdiff_t>(r) * dofs;
+        for (int d = 0; d < dofs; ++d) velocity_[d] += impulse_[r] * z[d];
       }
-      solve_upper(factor_.data(), dofs, scratch_.data());
-      for (int d = 0; d < dofs; ++d) velocity_[d] += scratch_[d];
     }
+    tree_solve(factor_.data(), tree, velocity_.data());
     bool changed = false;
     for (Servo& servo : servos_) {
       const double demand = servo.stiffness * (servo.target_speed - velocity_[servo.column]);

@@ -16,12 +16,28 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 
 #include "engine/articulation.hpp"
+#include "engine/pd_servo.hpp"
 
 namespace eros::engine {
+
+/// Each velocity index's ancestors in the tree of a body's velocity indices, nearest first,
+/// laid out flat.
+class TreeIndex {
+ public:
+  explicit TreeIndex(const std::vector<int>& parents);
+  int size() const { return static_cast<int>(start_.size()) - 1; }
+  std::pair<const int*, const int*> ancestors(int k) const {
+    return {ancestors_.data() + start_[k], ancestors_.data() + start_[k + 1]};
+  }
+
+ private:
+  std::vector<int> start_, ancestors_;
+};
 
 struct JointSpaceSolverStats {
   long long solves = 0;           ///< bodies solved (one per step per body)
   long long sweeps = 0;           ///< Gauss–Seidel sweeps over the contacts, all passes
+  long long contact_rows = 0;     ///< contact rows solved, all passes
   long long active_set_passes = 0;
   long long unconverged = 0;      ///< solves that hit the sweep limit
 };
@@ -56,14 +72,20 @@ class JointSpaceSolver final : public btMultiBodyConstraintSolver {
 
   void solve_body(btMultiBody& body, btPersistentManifold** manifolds, int numManifolds,
                   btMultiBodyConstraint** constraints, int numConstraints, const btContactSolverInfo& info);
-  Articulation& articulation_of(const btMultiBody& body);
+  struct BodyCache {
+    const btMultiBody* body;
+    Articulation articulation;
+    TreeIndex tree;
+    std::vector<std::pair<const btMultiBodyConstraint*, const PdServo*>> servos;  ///< by constraint position
+  };
+  BodyCache& cache_of(const btMultiBody& body);
   void add_contact_rows(btMultiBody& body, btPersistentManifold& manifold, const btContactSolverInfo& info);
   int gauss_seidel(int rows);
 
   int max_sweeps_;
   double tolerance_ns_;
   JointSpaceSolverStats stats_;
-  std::vector<std::pair<const btMultiBody*, Articulation>> articulations_;
+  std::vector<BodyCache> bodies_;
 
   // Per-step work space, kept between steps so a step does not allocate. Dense and small
   // (dofs × dofs, contact rows × dofs): plain row-major arrays.
@@ -71,9 +93,9 @@ class JointSpaceSolver final : public btMultiBodyConstraintSolver {
   std::vector<Servo> servos_;
   std::vector<double> mass_, factor_;    ///< M, then the Cholesky factor L of M + servo terms
   std::vector<double> jacobian_;         ///< contact rows × dofs
-  std::vector<double> reduced_;          ///< L⁻¹·Jᵀ, one contact row per row
+  std::vector<double> reduced_;          ///< Z = L⁻ᵀ·Jᵀ, one contact row per row
   std::vector<double> delassus_;         ///< J·(M + servo terms)⁻¹·Jᵀ, rows × rows
-  std::vector<double> free_velocity_, momentum_, velocity_, scratch_;
+  std::vector<double> free_velocity_, momentum_, velocity_;
   std::vector<double> bias_, target_, impulse_;
 };
 

@@ -61,7 +61,12 @@ MatsuokaNetwork MatsuokaNetwork::eros(const MatsuokaParameters& parameters) {
 MatsuokaState::MatsuokaState(const MatsuokaNetwork& network, const SynapseWeights& genome, double initial_kick)
     : network_(&network) {
   const int n = network.neurons();
-  for (const Synapse& s : network.synapses()) weights_.push_back(genome[s.group]);
+  for (const Synapse& s : network.synapses()) {
+    weights_.push_back(genome[s.group]);
+    sources_.push_back(s.source);
+    targets_.push_back(s.target);
+  }
+  outputs_.assign(n, 0.0);
   state_ = Eigen::VectorXd::Zero(2 * n);
   state_[0] = initial_kick;
   for (Eigen::VectorXd* v : {&k1_, &k2_, &k3_, &k4_, &probe_}) v->setZero(2 * n);
@@ -75,9 +80,9 @@ void MatsuokaState::derivative(const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
   const MatsuokaParameters& p = network_->parameters();
   Eigen::VectorXd& inhibition = inhibition_;
   inhibition.setZero();
-  const auto& synapses = network_->synapses();
-  for (std::size_t k = 0; k < synapses.size(); ++k)
-    inhibition[synapses[k].target] += weights_[k] * std::max(z[synapses[k].source], 0.0);
+  for (int i = 0; i < n; ++i) outputs_[i] = std::max(z[i], 0.0);
+  const std::size_t synapses = weights_.size();
+  for (std::size_t k = 0; k < synapses; ++k) inhibition[targets_[k]] += weights_[k] * outputs_[sources_[k]];
   for (int i = 0; i < n; ++i) {
     const double x = z[i], v = z[n + i];
     dz[i] = (-x + p.tonic_input - inhibition[i] - p.adaptation_gain * v + external_[i]) / p.tau_s;

@@ -78,6 +78,8 @@ class MatsuokaState {
   void derivative(const Eigen::VectorXd& z, Eigen::VectorXd& dz);
   const MatsuokaNetwork* network_;
   std::vector<double> weights_;  ///< per synapse
+  std::vector<int> sources_, targets_;  ///< per synapse, copied flat for the inner loop
+  std::vector<double> outputs_;         ///< y = max(x, 0) of each neuron, per derivative
   Eigen::VectorXd state_;        ///< [x_1..x_N, v_1..v_N]
   Eigen::VectorXd external_;
   Eigen::VectorXd k1_, k2_, k3_, k4_, probe_, inhibition_;
