@@ -32,15 +32,19 @@ void add_model_options(cxxopts::Options& options) {
                                cxxopts::value<std::string>()->default_value(robot_model::default_urdf_path()));
 }
 
-void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world) {
+void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world,
+                         const robot_model::ServoSettings& servos) {
   options.add_options("Physics")
       ("physics-step", "Physics time step (s)", cxxopts::value<std::string>()->default_value(std::to_string(world.time_step_s)))
-      ("solver-iterations", "Constraint solver iterations per step",
+      ("solver", "Constraint solver: joint_space (servos in the mass matrix, contacts converged; needs --servo servo) "
+                 "or sequential_impulse (Bullet's)",
+       cxxopts::value<std::string>()->default_value(engine::to_string(world.solver)))
+      ("solver-iterations", "Constraint solver iterations per step (joint_space: the most contact sweeps)",
        cxxopts::value<std::string>()->default_value(std::to_string(world.solver_iterations)))
       ("friction", "Ground friction coefficient (contact friction = this x 1.0 of the soles)",
        cxxopts::value<std::string>()->default_value(std::to_string(world.ground_friction)))
-      ("servo", "Joint servos: motor (velocity servo rows), pd (explicit PD torques) or servo (implicit PD rows)",
-       cxxopts::value<std::string>()->default_value("motor"));
+      ("servo", "Joint servos: motor (velocity servo rows), pd (explicit PD torques) or servo (implicit PD law)",
+       cxxopts::value<std::string>()->default_value(robot_model::to_string(servos.mode)));
 }
 
 std::string string_option(const cxxopts::ParseResult& args, const std::string& name) {
@@ -75,17 +79,19 @@ robot_model::RobotModel load_model(const cxxopts::ParseResult& args) {
   return robot_model::load_robot_model(string_option(args, "urdf"));
 }
 
-engine::WorldSettings world_settings(const cxxopts::ParseResult& args) {
-  engine::WorldSettings world;
+engine::WorldSettings world_settings(const cxxopts::ParseResult& args, engine::WorldSettings world) {
   world.time_step_s = number_option(args, "physics-step");
+  const std::string solver = string_option(args, "solver");
+  const auto parsed = engine::solver_from(solver);
+  if (!parsed) throw UsageError("--solver must be 'joint_space' or 'sequential_impulse', got '" + solver + "'");
+  world.solver = *parsed;
   world.solver_iterations = integer_option(args, "solver-iterations");
   world.ground_friction = number_option(args, "friction");
-  if (const std::string why = engine::validate(world); !why.empty()) throw UsageError("--physics-step/--solver-iterations/--friction: " + why);
+  if (const std::string why = engine::validate(world); !why.empty()) throw UsageError("--physics-step/--solver/--solver-iterations/--friction: " + why);
   return world;
 }
 
-robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args) {
-  robot_model::ServoSettings servos;
+robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args, robot_model::ServoSettings servos) {
   const std::string mode = string_option(args, "servo");
   const auto parsed = robot_model::servo_mode_from(mode);
   if (!parsed) throw UsageError("--servo must be 'motor', 'pd' or 'servo', got '" + mode + "'");

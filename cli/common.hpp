@@ -26,10 +26,13 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
 
 /// --urdf, and the physics options shared by verbs that simulate.
 void add_model_options(cxxopts::Options& options);
-void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& defaults = {});
+/// The options' defaults are the given settings' (the episode's and the stand's are the same).
+void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world,
+                         const robot_model::ServoSettings& servos);
 robot_model::RobotModel load_model(const cxxopts::ParseResult& args);
-engine::WorldSettings world_settings(const cxxopts::ParseResult& args);
-robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args);
+/// `base` with the physics options applied.
+engine::WorldSettings world_settings(const cxxopts::ParseResult& args, engine::WorldSettings base);
+robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args, robot_model::ServoSettings base);
 
 /// The value of a numeric option, parsed strictly: a finite number, nothing after it.
 /// Options are declared as strings so that the error can name the option.

@@ -43,7 +43,7 @@ int eval_command(int argc, char** argv) {
        "--list-settings=markdown the table of docs/settings.md, and exit",
        cxxopts::value<std::string>()->implicit_value("json"));
   add_model_options(options);
-  add_physics_options(options, evaluator::EpisodeSettings{}.world);
+  add_physics_options(options, evaluator::EpisodeSettings{}.world, evaluator::EpisodeSettings{}.servos);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
   if (args.count("list-settings")) {
@@ -61,8 +61,8 @@ int eval_command(int argc, char** argv) {
 
   evaluator::EpisodeSettings settings;
   settings.seconds = number_option(args, "seconds");
-  settings.world = world_settings(args);
-  settings.servos = servo_settings(args);
+  settings.world = world_settings(args, settings.world);
+  settings.servos = servo_settings(args, settings.servos);
   apply_settings_option(args, settings);
   // --sls is applied after --settings: the flag says what runs.
   if (args.count("sls")) settings.sls.enabled = on_off_option(args, "sls");

@@ -9,14 +9,14 @@ int stand_command(int argc, char** argv) {
   cxxopts::Options options("eros stand", "Hold the standing posture and print one JSON object");
   options.add_options()("seconds", "Simulated time (s)", cxxopts::value<std::string>()->default_value("10"));
   add_model_options(options);
-  add_physics_options(options);
+  add_physics_options(options, evaluator::StandSettings{}.world, evaluator::StandSettings{}.servos);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
   evaluator::StandSettings settings;
   settings.seconds = number_option(args, "seconds");
-  settings.world = world_settings(args);
-  settings.servos = servo_settings(args);
+  settings.world = world_settings(args, settings.world);
+  settings.servos = servo_settings(args, settings.servos);
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
 

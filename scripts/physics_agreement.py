@@ -31,10 +31,12 @@ import eroslib  # noqa: E402
 WALK_M = 0.3  # a genome "walks" when it stays upright and goes at least this far
 
 
-def world(step_s, iterations, solver=None):
+def world(step_s, iterations, solver=None, tolerance=None):
     out = {"world": {"time_step_s": step_s, "solver_iterations": iterations}}
     if solver:
         out["world"]["solver"] = solver
+    if tolerance is not None:
+        out["world"]["solver_tolerance_ns"] = tolerance
     return out
 
 
@@ -46,14 +48,16 @@ SOLVERS = {"si": "sequential_impulse", "js": "joint_space"}
 
 
 def physics(spec):
-    """"STEP_MS:ITERATIONS[:si|js]" -> (label, world overrides); js: the joint-space solver,
-    whose iterations are its most contact sweeps per step."""
+    """"STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]]" -> (label, world overrides); js: the
+    joint-space solver, whose iterations are its most contact sweeps per step."""
     parts = spec.split(":")
-    if len(parts) not in (2, 3) or (len(parts) == 3 and parts[2] not in SOLVERS):
-        raise ValueError(f"'{spec}' is not STEP_MS:ITERATIONS or STEP_MS:ITERATIONS:si|js")
+    if not 2 <= len(parts) <= 4 or (len(parts) >= 3 and parts[2] not in SOLVERS) or (len(parts) == 4 and parts[2] != "js"):
+        raise ValueError(f"'{spec}' is not STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]]")
     step_ms, iterations = float(parts[0]), int(parts[1])
-    if len(parts) == 3 and parts[2] == "js":
-        return f"{step_ms:g} ms joint-space", world(step_ms / 1000, iterations, SOLVERS["js"])
+    if len(parts) >= 3 and parts[2] == "js":
+        tolerance = float(parts[3]) if len(parts) == 4 else None
+        label = f"{step_ms:g} ms joint-space" + (f", {tolerance:g} N·s" if tolerance is not None else "")
+        return label, world(step_ms / 1000, iterations, SOLVERS["js"], tolerance)
     return f"{step_ms:g} ms / {iterations}", world(step_ms / 1000, iterations, SOLVERS.get(parts[2]) if len(parts) == 3 else None)
 
 
@@ -67,7 +71,8 @@ def merge(a, b):
 def refined(overrides):
     """The same settings with half the step and twice the solver iterations."""
     w = overrides.get("world", {})
-    return merge(overrides, world(w.get("time_step_s", 0.002) / 2, w.get("solver_iterations", 10) * 2, w.get("solver")))
+    return merge(overrides, world(w.get("time_step_s", 0.002) / 2, w.get("solver_iterations", 10) * 2, w.get("solver"),
+                                  w.get("solver_tolerance_ns")))
 
 
 def sample(count, seed):
@@ -146,9 +151,9 @@ def main():
     p.add_argument("--base", default="{}",
                    help="episode settings under every run, JSON inline or @FILE (default: none), e.g. "
                         "@results/physics/servo_walk_round2.json")
-    p.add_argument("--reference", default=DEFAULT_REFERENCE, help="STEP_MS:ITERATIONS[:si|js] (default %(default)s; js: the joint-space solver)")
+    p.add_argument("--reference", default=DEFAULT_REFERENCE, help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]] (default %(default)s; js: the joint-space solver)")
     p.add_argument("--candidates", default=DEFAULT_CANDIDATES,
-                   help="STEP_MS:ITERATIONS[:si|js],... (default %(default)s)")
+                   help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]],... (default %(default)s)")
     p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "physics"), help="output folder")
     args = p.parse_args()
     eroslib.require_eros(args.eros, "physics_agreement")

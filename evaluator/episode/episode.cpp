@@ -26,7 +26,8 @@ std::string validate(const EpisodeSettings& s) {
   if (std::string why = engine::validate(s.world); !why.empty()) return why;
   if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
   if (s.world.solver == engine::WorldSettings::Solver::joint_space && s.servos.mode != robot_model::ServoSettings::Mode::servo)
-    return "world.solver \"joint_space\" needs servos.mode \"servo\" (its servos are PD laws in the mass matrix)";
+    return "the joint_space solver needs servos.mode \"servo\" (its servos are PD laws in the mass matrix); with "
+           "another servo mode choose the sequential_impulse solver (--solver, or world.solver)";
   if (std::string why = cpg::validate(s.walking); !why.empty()) return why;
   if (std::string why = validate(s.fitness); !why.empty()) return why;
   if (std::string why = validate(s.fall); !why.empty()) return why;

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "engine/world.hpp"
+#include "evaluator/episode/default_physics.hpp"
 #include "evaluator/episode/disturbance.hpp"
 #include "evaluator/episode/fall.hpp"
 #include "evaluator/episode/fitness.hpp"
@@ -31,9 +32,7 @@ namespace eros::evaluator {
 
 struct EpisodeSettings {
   double seconds = 9.0;  ///< the paper's episode length (s)
-  /// 2 ms, the coarsest step that keeps the gait: halving it changes the default walk's
-  /// distance by 4.2 % (1.530 → 1.594 m; docs/controller.md, results/walk_checks.md).
-  engine::WorldSettings world{.time_step_s = 0.002};
+  engine::WorldSettings world = default_world();  ///< default_physics.hpp
   robot_model::ServoSettings servos;
   cpg::WalkingDesign walking;
   FitnessSettings fitness;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "engine/world.hpp"
+#include "evaluator/episode/default_physics.hpp"
 #include "evaluator/episode/fall.hpp"
 #include "robot_model/robot.hpp"
 
@@ -15,7 +16,7 @@ namespace eros::evaluator {
 
 struct StandSettings {
   double seconds = 10;  ///< simulated time (s)
-  engine::WorldSettings world;
+  engine::WorldSettings world = default_world();
   robot_model::ServoSettings servos;
   FallCriteria fall;
 };

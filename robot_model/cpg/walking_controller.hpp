@@ -15,23 +15,24 @@ namespace eros::cpg {
 /// Fixed design: everything about the walk that the genome (S1–S7) does not set.
 struct WalkingDesign {
   MatsuokaParameters oscillator;
-  // Output mapping, joint = posture + sign·gain·Θ (docs/paper.md §N5, rescaled as in §N13).
-  double hip_pitch_posture_rad = 0.50, hip_pitch_gain = -0.28;   ///< sign −1 walks forward
-  double knee_posture_rad = -1.00, knee_gain = 0.128;
-  double hip_roll_gain = 0.132;                                  ///< lateral sway
-  double ankle_roll_gain = -0.132;                               ///< same Θ as hip roll, opposite sign: sole stays level
-  double ankle_pitch_cpg_gain = -0.04, ankle_pitch_cpg_offset = 0.097;  ///< small CPG part on top of foot-flat
-  double shoulder_pitch_gain = 0.132;
+  // Output mapping, joint = posture + sign·gain·Θ (docs/paper.md §N5, rescaled as in §N13;
+  // the values retuned with the servo under converged physics, docs/physics.md round 2).
+  double hip_pitch_posture_rad = 0.5373, hip_pitch_gain = -0.3556;   ///< sign −1 walks forward
+  double knee_posture_rad = -1.0097, knee_gain = 0.1644;
+  double hip_roll_gain = 0.1124;                                 ///< lateral sway
+  double ankle_roll_gain = -0.1179;                              ///< Θ of the hip roll, opposite sign: sole stays level
+  double ankle_pitch_cpg_gain = -0.0638, ankle_pitch_cpg_offset = 0.097;  ///< small CPG part on top of foot-flat
+  double shoulder_pitch_gain = 0.1464;
   double shoulder_roll_posture_rad = 0.20, shoulder_roll_gain = 0.022;  ///< posture: arms out (mirrored)
   double elbow_rad = 0.5;
   // Feedback with fixed gains (in the spirit of Eq. 11: tilt and angular velocity into the hips).
-  double hip_pitch_per_torso_pitch = -1.0;        ///< rad per rad, both hips
-  double hip_pitch_per_torso_pitch_rate = -0.06;  ///< rad per rad/s
-  double pitch_rate_filter_s = 0.02;              ///< first-order low-pass on the gyro (0: none)
-  double hip_roll_per_torso_roll = -0.15;         ///< rad per rad, both hips
-  double hip_yaw_per_torso_yaw = 0.0;             ///< rad per rad, both hips: holds the heading
+  double hip_pitch_per_torso_pitch = -1.5;          ///< rad per rad, both hips
+  double hip_pitch_per_torso_pitch_rate = -0.0367;  ///< rad per rad/s
+  double pitch_rate_filter_s = 0.02;                ///< first-order low-pass on the gyro (0: none)
+  double hip_roll_per_torso_roll = -0.2707;         ///< rad per rad, both hips
+  double hip_yaw_per_torso_yaw = -0.0813;           ///< rad per rad, both hips: holds the heading
   // Start-up: the oscillating part is blended in with a cosine ramp.
-  double ramp_start_s = 0.5, ramp_end_s = 3.0;
+  double ramp_start_s = 0.5, ramp_end_s = 2.8103;
 };
 
 std::string validate(const WalkingDesign& design);

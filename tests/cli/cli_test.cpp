@@ -214,7 +214,7 @@ TEST_CASE("eros eval prints one walk with every field", "[e2e]") {
   CHECK(j["genome"].size() == 7);
   CHECK(j["sim_seconds"].get<double>() == Approx(3.0));
   CHECK(j["cpg"]["oscillates"] == true);
-  // The trace: a header, then one line per 2 ms control tick.
+  // The trace: a header, then one line per 4 ms control tick.
   std::ifstream trace(trace_path);
   std::string line;
   int lines = 0;
@@ -223,7 +223,7 @@ TEST_CASE("eros eval prints one walk with every field", "[e2e]") {
     last = nlohmann::json::parse(line);
     ++lines;
   }
-  CHECK(lines == 1 + 1500);
+  CHECK(lines == 1 + 750);
   for (const char* key : {"t", "torso_position_m", "torso_pitch_rad", "torso_roll_rad", "angular_velocity_rad_s",
                           "sole_force_n", "theta", "target_rad", "angle_rad"})
     CHECK(last.contains(key));
@@ -256,7 +256,7 @@ TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per ti
     CHECK(tick["sls"]["error"].get<double>() >= 0);
     ++lines;
   }
-  CHECK(lines == 500);
+  CHECK(lines == 250);  // 1 s of 4 ms ticks
   CHECK(nlohmann::json::parse(run("eval --seconds 0.2").out)["sls"].is_null());
 }
 

@@ -58,8 +58,9 @@ Json changed(const Json& j) {
   if (j.is_boolean()) return !j.get<bool>();
   if (j.is_number_integer()) return j.get<long long>() + 3;
   if (j.is_number()) return j.get<double>() * 1.5 + 0.25;
-  if (j == "motor") return "pd";
+  if (j == "motor" || j == "servo") return "pd";
   if (j == "sequential_impulse") return "joint_space";
+  if (j == "joint_space") return "sequential_impulse";
   throw std::logic_error("a settings leaf of an unknown kind: " + j.dump());
 }
 

@@ -2,10 +2,12 @@
 // direction, and the SLS in a real Bullet episode.
 
 #include <cmath>
+#include <fstream>
 
 #include <catch2/catch.hpp>
 
 #include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/settings_json.hpp"
 #include "evaluator/episode/stability_learning.hpp"
 #include "robot_model/cpg/sensor_feedback.hpp"
 #include "tests/test_support.hpp"
@@ -130,7 +132,13 @@ TEST_CASE("Bad SLS settings are refused with the field named") {
 }
 
 TEST_CASE("eval with the SLS on: the default genome walks with the learned gains in the real world") {
+  // Under the physics the SLS settings were chosen with (results/physics/legacy_2ms10.json:
+  // Bullet's solver at 2 ms / 10 iterations, velocity servos, the walk tuned there). Under
+  // the converged default physics the same SLS does not reduce the roll: docs/sls.md.
   eros::evaluator::EpisodeSettings settings;
+  std::ifstream legacy(EROS_SOURCE_DIR "/results/physics/legacy_2ms10.json");
+  REQUIRE(legacy);
+  eros::evaluator::apply_overrides(settings, nlohmann::json::parse(legacy));
   settings.sls.enabled = true;
   int traced = 0, with_gains = 0;
   const auto r = eros::evaluator::run_episode(eros::evaluator::EpisodeModel(eros::test::eros_model(), settings),

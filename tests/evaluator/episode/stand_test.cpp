@@ -12,12 +12,16 @@ namespace {
 using eros::test::eros_model;
 }  // namespace
 
-TEST_CASE("the robot stands for 10 s on its soles, with either servo", "[slow]") {
-  for (const auto mode : {robot_model::ServoSettings::Mode::motor, robot_model::ServoSettings::Mode::pd}) {
+TEST_CASE("the robot stands for 10 s on its soles, with every servo", "[slow]") {
+  for (const auto mode : {robot_model::ServoSettings::Mode::servo, robot_model::ServoSettings::Mode::motor,
+                          robot_model::ServoSettings::Mode::pd}) {
     INFO(robot_model::to_string(mode));
     evaluator::StandSettings settings;
     settings.seconds = 10;
     settings.servos.mode = mode;
+    // The servo's PD law goes into the joint-space solver (the default); the other two
+    // need Bullet's own solver, at its 1 ms step.
+    if (mode != robot_model::ServoSettings::Mode::servo) settings.world = engine::WorldSettings{};
     const evaluator::StandResult r = evaluator::run_stand(eros_model(), settings);
     const double weight_n = eros_model().total_mass_kg() * settings.world.gravity_mps2;
     CHECK(r.valid);
@@ -61,6 +65,7 @@ TEST_CASE("a robot pushed over is reported as fallen, with the time") {
   evaluator::StandSettings settings;
   settings.seconds = 3;
   settings.world.time_step_s = 1.0 / 240;
+  settings.world.solver = engine::WorldSettings::Solver::sequential_impulse;
   settings.servos.mode = robot_model::ServoSettings::Mode::pd;
   const evaluator::StandResult r = evaluator::run_stand(eros_model(), settings);
   CHECK(r.fell);
@@ -74,6 +79,9 @@ TEST_CASE("stand settings are validated") {
   settings.seconds = -1;
   CHECK_THROWS_WITH(evaluator::run_stand(eros_model(), settings), Catch::Contains("seconds"));
   settings.seconds = 1;
-  settings.servos.motor_gain_per_s = 0;
-  CHECK_THROWS_WITH(evaluator::run_stand(eros_model(), settings), Catch::Contains("motor_gain_per_s"));
+  settings.servos.servo_kp_nm_per_rad = 0;
+  CHECK_THROWS_WITH(evaluator::run_stand(eros_model(), settings), Catch::Contains("servo_kp_nm_per_rad"));
+  settings.servos = {};
+  settings.servos.mode = robot_model::ServoSettings::Mode::motor;  // and not with the joint-space solver
+  CHECK_THROWS_WITH(evaluator::run_stand(eros_model(), settings), Catch::Contains("sequential_impulse"));
 }
