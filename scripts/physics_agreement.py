@@ -15,8 +15,11 @@ the step halved and the solver iterations doubled (distance of the default walk 
 Every episode goes through one `eros serve`. Writes agreement.json and agreement.md to
 --out and prints the table.
 
-    scripts/physics_agreement.py [--base @SETTINGS.json] [--reference 1:80]
-                                 [--candidates 1.25:80,2:40,4:20] [--genomes 40] [--seed 7] [--out DIR]
+    scripts/physics_agreement.py [--base @SETTINGS.json] [--reference 0.5:400:js:1e-9]
+                                 [--candidates 1:80:si,4:200:js:1e-6] [--genomes 40] [--seed 7] [--out DIR]
+
+A setting is STEP_MS:ITERATIONS, then si (Bullet's sequential-impulse solver) or js (the
+joint-space solver, ITERATIONS its most contact sweeps) and for js a tolerance in N·s.
 """
 import argparse
 import json
@@ -40,8 +43,8 @@ def world(step_s, iterations, solver=None, tolerance=None):
     return out
 
 
-DEFAULT_REFERENCE = "1:50"
-DEFAULT_CANDIDATES = "2:10,2:20,4:20,5:20,5:30,8:30"
+DEFAULT_REFERENCE = "0.5:400:js:1e-9"
+DEFAULT_CANDIDATES = "1:80:si,2:40:si,4:20:si,2:200:js:1e-6,3:200:js:1e-6,4:200:js:1e-6,5:200:js:1e-6"
 
 
 SOLVERS = {"si": "sequential_impulse", "js": "joint_space"}
@@ -150,11 +153,11 @@ def main():
     p.add_argument("--threads", type=int, default=0, help="server threads (default: all cores)")
     p.add_argument("--base", default="{}",
                    help="episode settings under every run, JSON inline or @FILE (default: none), e.g. "
-                        "@results/physics/servo_walk_round2.json")
+                        "@results/physics/legacy_2ms10.json")
     p.add_argument("--reference", default=DEFAULT_REFERENCE, help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]] (default %(default)s; js: the joint-space solver)")
     p.add_argument("--candidates", default=DEFAULT_CANDIDATES,
                    help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]],... (default %(default)s)")
-    p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "physics"), help="output folder")
+    p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "physics"), help="output folder (default %(default)s)")
     args = p.parse_args()
     eroslib.require_eros(args.eros, "physics_agreement")
     if args.genomes < 7:

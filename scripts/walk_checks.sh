@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The walking acceptance runs: the default genome for 9 s and 30 s, at ground friction
-# 0.8 and 1.2, and with the physics step halved and quartered. One Markdown table row per run.
+# 0.8 and 1.2, with the physics step halved and quartered, and under the converged
+# reference (results/physics/reference.json) at friction 0.8, 1.0 and 1.2. One Markdown
+# table row per run.
 #   scripts/walk_checks.sh [EROS]     (default: $EROS, else build/eros)
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -16,9 +18,13 @@ print(f\"| $label | {d['distance_m']:.3f} | {d['lateral_drift_m']:+.3f} | {d['fe
 }
 echo "| run | distance (m) | lateral drift (m) | fell | fitness | wall ms |"
 echo "|---|---|---|---|---|---|"
-run "default, 9 s, 2 ms step" 
+reference="$EROS_ROOT/results/physics/reference.json"
+run "default, 9 s, 4 ms step"
 run "30 s" --seconds 30
 run "friction 0.8" --friction 0.8
 run "friction 1.2" --friction 1.2
-run "physics step halved (1 ms)" --physics-step 0.001
-run "physics step quartered (0.5 ms)" --physics-step 0.0005
+run "physics step halved (2 ms)" --physics-step 0.002
+run "physics step quartered (1 ms)" --physics-step 0.001
+run "reference (0.5 ms, converged)" --settings "@$reference"
+run "reference, friction 0.8" --settings "@$reference" --friction 0.8
+run "reference, friction 1.2" --settings "@$reference" --friction 1.2
