@@ -116,10 +116,19 @@ def main():
          scenes["pgs10"]])
     replay = w("replay")
     run(["cc", "-O2", "-Wall", os.path.join(HERE, "replay.c"), "-lmujoco", "-lm", "-o", replay])
+    # Bullet's own solver at 2 ms / 10 iterations (the physics before the joint-space solver,
+    # results/physics/legacy_2ms10.json), with each servo model in turn.
+    with open(os.path.join(HERE, "..", "..", "results", "physics", "legacy_2ms10.json")) as f:
+        legacy = json.load(f)
+    def legacy_with(servos):
+        settings = json.loads(json.dumps(legacy))
+        settings["servos"] = servos
+        return json.dumps(settings)
     bullet = {
-        "motor": [args.eros, "eval"],
-        "servo": [args.eros, "eval", "--servo", "servo", "--settings", SERVO_SETTINGS],
-        "pd": [args.eros, "eval", "--servo", "pd"],  # explicit torques: no servo rows, as MuJoCo's actuators
+        "motor": [args.eros, "eval", "--settings", legacy_with({"mode": "motor"})],
+        "servo": [args.eros, "eval", "--settings", legacy_with(dict(json.loads(SERVO_SETTINGS)["servos"], mode="servo"))],
+        # explicit torques: no servo rows, as MuJoCo's actuators
+        "pd": [args.eros, "eval", "--settings", legacy_with({"mode": "pd"})],
     }
     traces = {name: w(f"trace_{name}.jsonl") for name in bullet}
     episodes = {}
@@ -176,7 +185,7 @@ def main():
             loop[name].append(last_json(out)["loop_cpu_ms"] / 1e3)
         for name, cmd in bullet.items():
             cpu[f"bullet.{name}"].append(run(cmd)[1])
-        cpu["bullet.startup"].append(run([args.eros, "eval", "--seconds", str(PHYSICS_STEP_S)])[1])
+        cpu["bullet.startup"].append(run(bullet["motor"] + ["--seconds", str(PHYSICS_STEP_S)])[1])
     med = {k: statistics.median(v) for k, v in cpu.items()}
     results["timing"] = {"runs": args.runs, "process_cpu_s": cpu, "mujoco_loop_cpu_s": loop}
     for name in mujoco:
@@ -208,7 +217,7 @@ def main():
         per = r.get("ir_per_step")
         rows.append((label, r["steps"], ir(per), "—", f"{r['us_per_step']:.1f}",
                      f"{r['us_per_step'] * 4500 / 1e3:.0f}", f"{r['process_cpu_s'] * 1e3:.0f}"))
-    for name, label in (("motor", "Bullet (eros), motor servos (default)"),
+    for name, label in (("motor", "Bullet (eros), motor servos (the earlier default: Bullet's solver, 2 ms / 10)"),
                         ("servo", "Bullet (eros), servo kp 30, kd 0.3"),
                         ("pd", "Bullet (eros), pd: explicit torques, no servo rows")):
         b = results["bullet"][name]
