@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -99,7 +100,10 @@ robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args, robo
   return servos;
 }
 
-void print_json_line(const nlohmann::json& value) { std::cout << value.dump() << '\n' << std::flush; }
+void print_json_line(const nlohmann::json& value) {
+  std::cout << value.dump() << '\n' << std::flush;
+  if (!std::cout) throw std::runtime_error("writing standard output failed (a full disk, or a closed pipe?)");
+}
 
 bool on_off_option(const cxxopts::ParseResult& args, const std::string& name) {
   const std::string value = string_option(args, name);
@@ -108,14 +112,23 @@ bool on_off_option(const cxxopts::ParseResult& args, const std::string& name) {
   throw UsageError("--" + name + ": expected 'on' or 'off', got '" + value + "'");
 }
 
+std::string read_input_file(const std::string& path, const std::string& option) {
+  std::error_code error;
+  const auto status = std::filesystem::status(path, error);
+  if (error || !std::filesystem::exists(status)) throw UsageError(option + ": '" + path + "' does not exist");
+  if (std::filesystem::is_directory(status)) throw UsageError(option + ": '" + path + "' is a directory, not a file");
+  if (!std::filesystem::is_regular_file(status)) throw UsageError(option + ": '" + path + "' is not a regular file");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw UsageError(option + ": cannot read '" + path + "'");
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  if (file.bad()) throw UsageError(option + ": reading '" + path + "' failed");
+  return text;
+}
+
 void apply_settings_option(const cxxopts::ParseResult& args, evaluator::EpisodeSettings& settings) {
   if (!args.count("settings")) return;
   std::string text = string_option(args, "settings");
-  if (!text.empty() && text[0] == '@') {
-    std::ifstream file(text.substr(1));
-    if (!file) throw UsageError("--settings: cannot read '" + text.substr(1) + "'");
-    text.assign(std::istreambuf_iterator<char>(file), {});
-  }
+  if (!text.empty() && text[0] == '@') text = read_input_file(text.substr(1), "--settings");
   try {
     evaluator::apply_overrides(settings, nlohmann::json::parse(text));
   } catch (const nlohmann::json::exception& e) {

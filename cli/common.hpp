@@ -20,6 +20,10 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The whole content of an input file named by `option` (for messages): refuses a path that
+/// is missing, a directory or not a regular file, and a read that fails part-way.
+std::string read_input_file(const std::string& path, const std::string& option);
+
 /// Parses argv for one verb; rejects positional arguments. Returns false when --help was
 /// printed (the caller exits 0).
 bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::ParseResult& out);

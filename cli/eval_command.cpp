@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -16,14 +17,17 @@ namespace {
 
 std::vector<double> parse_genome(const std::string& text) {
   std::vector<double> genes;
-  std::stringstream in(text);
-  std::string item;
-  while (std::getline(in, item, ',')) {
+  std::size_t start = 0;
+  for (;;) {  // every item between commas, the empty ones too ("1,,2", "1,2,")
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     char* end = nullptr;
     const double value = std::strtod(item.c_str(), &end);
     if (item.empty() || end != item.c_str() + item.size())
       throw UsageError("--genome: gene S" + std::to_string(genes.size() + 1) + " ('" + item + "') is not a number");
     genes.push_back(value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
   }
   return genes;
 }
@@ -50,6 +54,7 @@ int eval_command(int argc, char** argv) {
     const std::string format = string_option(args, "list-settings");
     if (format == "markdown") {
       std::cout << evaluator::settings_table_markdown() << std::flush;
+      if (!std::cout) throw std::runtime_error("writing standard output failed");
     } else if (format == "json") {
       for (const evaluator::SettingsEntry& e : evaluator::settings_list())
         print_json_line({{"path", e.path}, {"kind", e.kind}, {"default", nlohmann::json::parse(e.value)}, {"doc", e.doc}});
@@ -87,7 +92,17 @@ int eval_command(int argc, char** argv) {
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const evaluator::EpisodeResult r = evaluator::run_episode(episode, genome, trace);
+  evaluator::EpisodeResult r;
+  try {
+    r = evaluator::run_episode(episode, genome, trace);
+  } catch (const evaluator::TraceWriteFailed& e) {
+    // Leave only complete lines behind: cut a regular file back to the last one written in full.
+    const std::string path = string_option(args, "trace");
+    std::error_code error;
+    if (std::filesystem::is_regular_file(path, error)) std::filesystem::resize_file(path, trace_writer->complete_bytes(), error);
+    throw std::runtime_error("--trace '" + path + "': " + e.what() + "; the file holds the " +
+                             std::to_string(trace_writer->complete_lines()) + " lines before it");
+  }
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json out = evaluator::result_fields(r);
   out["cpg"] = evaluator::cpg_fields(episode, genome);

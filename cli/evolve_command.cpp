@@ -54,6 +54,10 @@ int evolve_command(int argc, char** argv) {
   if (threads < 0 || threads > 1024) throw UsageError("--threads must be in [0, 1024] (0: all hardware threads)");
   const bool resuming = args.count("resume") > 0;
   if (resuming)
+    for (const char* flag : {"out", "overwrite"})
+      if (args.count(flag))
+        throw UsageError(std::string("--resume continues the events file it names and replaces nothing; drop --") + flag);
+  if (resuming)
     for (const char* flag : {"seed", "generations", "population", "offspring", "runs", "config", "sls"})
       if (args.count(flag)) throw UsageError(std::string("--resume takes its settings from the checkpoint; drop --") + flag);
 
@@ -61,10 +65,9 @@ int evolve_command(int argc, char** argv) {
   if (!resuming) {
     if (args.count("config")) {
       const std::string path = string_option(args, "config");
-      std::ifstream file(path);
-      if (!file) throw UsageError("--config: cannot read '" + path + "'");
+      const std::string text = read_input_file(path, "--config");
       try {
-        settings = evaluator::apply_config(settings, nlohmann::json::parse(file));
+        settings = evaluator::apply_config(settings, nlohmann::json::parse(text));
       } catch (const nlohmann::json::exception& e) {
         throw UsageError("--config '" + path + "': not valid JSON: " + e.what());
       } catch (const std::exception& e) {
@@ -72,10 +75,11 @@ int evolve_command(int argc, char** argv) {
       }
     }
     if (args.count("seed")) {
-      const std::string text = string_option(args, "seed");
-      if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos || text.size() > 19)
-        throw UsageError("--seed: '" + text + "' is not a non-negative integer");
-      settings.seed = std::stoull(text);
+      try {
+        settings.seed = evaluator::parse_seed(string_option(args, "seed"), "--seed");
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+      }
     }
     if (args.count("generations")) settings.ga.generations = integer_option(args, "generations");
     if (args.count("population")) settings.ga.population = integer_option(args, "population");

@@ -4,7 +4,10 @@
 #include <iostream>
 #include <string>
 
+#include <LinearMath/btScalar.h>
+
 #include "cli/common.hpp"
+#include "eros_version.hpp"
 
 namespace {
 
@@ -19,7 +22,9 @@ constexpr const char* kUsage =
     "  eval     run one walking episode of a genome (S1..S7) and print its fitness and walk\n"
     "  model    print the robot model (mass, height, joints, sole sensors) as JSON\n"
     "  stand    hold the standing posture for a while and report balance and sole forces\n"
-    "  bench    measure the physics: step cost, world build cost, memory per world\n";
+    "  bench    measure the physics: step cost, world build cost, memory per world\n"
+    "\n"
+    "eros --version prints the version, the git commit of the build and Bullet's version.\n";
 
 }  // namespace
 
@@ -32,6 +37,13 @@ int main(int argc, char** argv) {
   if (verb == "-h" || verb == "--help" || verb == "help") {
     std::cout << kUsage;
     return 0;
+  }
+  if (verb == "--version" || verb == "version") {
+    std::cout << nlohmann::json{{"eros", EROS_VERSION}, {"commit", EROS_GIT_COMMIT}, {"bullet", btGetVersion()},
+                                {"bullet_precision", sizeof(btScalar) == 8 ? "double" : "float"}}
+                     .dump()
+              << '\n';
+    return std::cout.flush() ? 0 : 1;
   }
   try {
     if (verb == "model") return eros::cli::model_command(argc - 1, argv + 1);

@@ -73,13 +73,14 @@ int serve_command(int argc, char** argv) {
   std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
   evaluator::Server server(model, settings, &terminate_requested);
   if (port < 0) {
-    evaluator::serve_stdio(server);
+    if (!evaluator::serve_stdio(server))
+      throw std::runtime_error("writing standard output failed: the answers after that were lost");
   } else {
     evaluator::serve_tcp(server, port, max_clients, [](int bound) {
       nlohmann::json line = evaluator::server_response("listening", nullptr);
       line["host"] = "127.0.0.1";
       line["port"] = bound;
-      std::cout << line.dump() << std::endl;
+      print_json_line(line);
       std::cerr << "eros serve: listening on 127.0.0.1:" << bound << '\n';
     });
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace eros::ga {
@@ -39,9 +40,12 @@ GaSettings ga_settings_from_json(const nlohmann::json& j) {
       if (!value.is_number()) throw std::invalid_argument("ga field '" + key + "' must be a number");
       return value.get<double>();
     };
-    auto integer = [&]() {
+    auto integer = [&]() {  // range-checked before conversion: 4294967298 must not become 2
       if (!value.is_number_integer()) throw std::invalid_argument("ga field '" + key + "' must be an integer");
-      return value.get<int>();
+      const bool fits = value.is_number_unsigned() ? value.get<std::uint64_t>() <= 1000000000ULL
+                                                   : std::llabs(value.get<long long>()) <= 1000000000LL;
+      if (!fits) throw std::invalid_argument("ga field '" + key + "' is out of range (|value| <= 1e9), got " + value.dump());
+      return static_cast<int>(value.get<long long>());
     };
     if (key == "population") s.population = integer();
     else if (key == "generations") s.generations = integer();

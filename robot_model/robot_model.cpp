@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -171,6 +172,8 @@ RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& sou
 }
 
 RobotModel load_robot_model(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) fail(path, "is a directory, not a URDF file");
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path, "cannot open the file (missing or unreadable)");
   std::ostringstream text;

@@ -30,6 +30,7 @@ def main():
         r = runs.setdefault(e.get("run_id", 0), {"evaluations": {}, "generations": []})
         if e["event"] == "run":
             r["seed"] = e["seed"]
+            r["seconds"] = e.get("settings", {}).get("episode", {}).get("seconds")
         elif e["event"] == "evaluation":
             r["evaluations"][e["index"]] = e
         elif e["event"] == "generation":
@@ -46,6 +47,7 @@ def main():
         summary.append({"run_id": run_id, "seed": r.get("seed"), "generations": gens[-1]["generation"],
                         "status": r.get("done", {}).get("status", "running"),
                         "best_genome": best["genome"], "best_fitness": best["fitness"],
+                        "episode_seconds": r.get("seconds"),
                         "distance_m": best["distance_m"], "fell": best["fell"],
                         "lateral_drift_m": best["lateral_drift_m"],
                         "fitness_generation_0": first, "fitness_final": last,
@@ -53,7 +55,10 @@ def main():
     if a.json:
         with open(a.json, "w") as f:
             json.dump(summary, f, indent=1)
-    print("| seed | generations | best genome (S1..S7) | distance in 9 s (m) | fell | drift (m) | fitness gen 0 → end | 90 % of drop by gen |")
+    lengths = sorted({f"{s['episode_seconds']:g} s" for s in summary if s["episode_seconds"] is not None})
+    episode = " or ".join(lengths) if lengths else "the episode"
+    print(f"| seed | generations | best genome (S1..S7) | distance in {episode} (m) | fell | drift (m) | "
+          "fitness gen 0 → end | 90 % of drop by gen |")
     print("|---|---|---|---|---|---|---|---|")
     for s in summary:
         genome = ", ".join(f"{x:.3f}" for x in s["best_genome"])

@@ -17,6 +17,7 @@ add_executable(eros_tests
   evaluator/episode/stability_learning_test.cpp
   evaluator/episode/disturbance_test.cpp
   evaluator/episode/settings_json_test.cpp
+  evaluator/episode/trace_test.cpp
   evaluator/pool/pool_test.cpp
   evaluator/evolution/evolution_test.cpp
   evaluator/server/protocol_test.cpp

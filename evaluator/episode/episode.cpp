@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace eros::evaluator {
 namespace {
 
@@ -34,6 +36,10 @@ std::string validate(const EpisodeSettings& s) {
   if (std::string why = validate(s.genes); !why.empty()) return why;
   if (s.physics_steps_per_control_tick < 1 || s.physics_steps_per_control_tick > 1000)
     return "physics_steps_per_control_tick must be in [1, 1000]";
+  if (s.seconds < s.world.time_step_s * s.physics_steps_per_control_tick)
+    return "seconds must be at least one control tick (" +
+           nlohmann::json(s.world.time_step_s * s.physics_steps_per_control_tick).dump() + " s), got " +
+           nlohmann::json(s.seconds).dump();
   if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
   if (std::string why = validate(s.sls); !why.empty()) return why;
   if (std::string why = validate(s.disturbance); !why.empty()) return why;

@@ -64,7 +64,17 @@ TraceWriter::TraceWriter(std::ostream& out, const EpisodeModel& model)
     const StabilityLearner sls(settings.sls, settings.world.time_step_s);
     header["sls_initial_weights"] = network_json(sls.network());
   }
-  out_ << header.dump() << '\n';
+  write_line(header.dump());
+}
+
+void TraceWriter::write_line(const std::string& line) {
+  out_ << line << '\n';
+  out_.flush();
+  if (!out_)
+    throw TraceWriteFailed("writing the trace failed after " + std::to_string(complete_lines_) +
+                           " complete lines (a full disk?)");
+  complete_bytes_ += line.size() + 1;
+  ++complete_lines_;
 }
 
 void TraceWriter::tick(const EpisodeData& d) {
@@ -75,7 +85,7 @@ void TraceWriter::tick(const EpisodeData& d) {
   const robot_model::SensorReadings& s = d.sensors;
   nlohmann::json sls = nullptr;
   if (d.sls) sls = {{"q", d.sls->gains()}, {"input", d.sls->normalised()}, {"error", d.sls->error()}};
-  out_ << nlohmann::json({{"t", d.time_s},
+  write_line(nlohmann::json({{"t", d.time_s},
                           {"torso_position_m", vec(s.torso_position_m)},
                           {"torso_pitch_rad", s.torso_pitch_rad},
                           {"torso_roll_rad", s.torso_roll_rad},
@@ -88,8 +98,7 @@ void TraceWriter::tick(const EpisodeData& d) {
                           {"key_points_m", where},
                           {"push_force_n", vec(d.push_force_n)},
                           {"sls", sls}})
-              .dump()
-       << '\n';
+                 .dump());
 }
 
 }  // namespace eros::evaluator

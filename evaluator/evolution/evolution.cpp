@@ -1,5 +1,6 @@
 #include "evaluator/evolution/evolution.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -36,16 +37,29 @@ nlohmann::json to_json(const EvolutionSettings& s) {
   return {{"seed", std::to_string(s.seed)}, {"runs", s.runs}, {"ga", ga::to_json(s.ga)}, {"episode", to_json(s.episode)}};
 }
 
+std::uint64_t parse_seed(const std::string& text, const std::string& what) {
+  // Digits only: no sign (std::stoull reads "-1" as 2^64 − 1), no spaces, no overflow.
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || text[0] == '+' || text[0] == '-' || error != std::errc() || end != text.data() + text.size())
+    throw std::invalid_argument(what + " must be a non-negative integer below 2^64, got '" + text + "'");
+  return value;
+}
+
 EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config) {
   if (!config.is_object()) throw std::invalid_argument("the config must be a JSON object");
   for (const auto& [key, value] : config.items()) {
     if (key == "seed") {
       if (value.is_number_unsigned()) base.seed = value.get<std::uint64_t>();
-      else if (value.is_string()) base.seed = std::stoull(value.get<std::string>());
-      else throw std::invalid_argument("config field 'seed' must be a non-negative integer");
+      else if (value.is_string()) base.seed = parse_seed(value.get<std::string>(), "config field 'seed'");
+      else throw std::invalid_argument("config field 'seed' must be a non-negative integer, got " + value.dump());
     } else if (key == "runs") {
-      if (!value.is_number_integer()) throw std::invalid_argument("config field 'runs' must be an integer");
-      base.runs = value.get<int>();
+      const bool in_range = value.is_number_unsigned()
+                                ? value.get<std::uint64_t>() >= 1 && value.get<std::uint64_t>() <= 1000
+                                : value.is_number_integer() && value.get<long long>() >= 1 && value.get<long long>() <= 1000;
+      if (!in_range)
+        throw std::invalid_argument("config field 'runs' must be an integer in [1, 1000], got " + value.dump());
+      base.runs = static_cast<int>(value.get<long long>());
     } else if (key == "ga") {
       nlohmann::json merged = ga::to_json(base.ga);
       if (!value.is_object()) throw std::invalid_argument("config field 'ga' must be an object");

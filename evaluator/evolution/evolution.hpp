@@ -32,6 +32,10 @@ nlohmann::json to_json(const EvolutionSettings& settings);
 /// are rejected. Applied on top of `base`.
 EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config);
 
+/// A seed written as decimal digits (events and configs carry seeds as text): throws
+/// std::invalid_argument, naming `what`, for a sign, another character or overflow.
+std::uint64_t parse_seed(const std::string& text, const std::string& what);
+
 struct EvolutionProgress {
   int generation = 0;           ///< of the slowest unfinished run
   int generations = 0;

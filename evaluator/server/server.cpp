@@ -200,7 +200,7 @@ void Server::run_batches(Session& session) {
   }
 }
 
-void Server::serve(int in_fd, int out_fd) {
+bool Server::serve(int in_fd, int out_fd) {
   Session session(out_fd);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -242,6 +242,7 @@ void Server::serve(int in_fd, int out_fd) {
   }
   std::lock_guard<std::mutex> lock(mutex_);
   sessions_.erase(&session);
+  return !session.broken;
 }
 
 void Server::handle(Session& session, const std::string& line) {

@@ -41,8 +41,9 @@ class Server {
 
   /// Serves one client until it ends its input (its accepted batches are still answered),
   /// it disconnects (its batches are cancelled), or the server shuts down. Thread-safe:
-  /// one call per client, all sharing the pool.
-  void serve(int in_fd, int out_fd);
+  /// one call per client, all sharing the pool. False when a write to `out_fd` failed (the
+  /// client went away, or stdout is full): what came after it was not delivered.
+  bool serve(int in_fd, int out_fd);
 
   /// Stops taking requests; `cancel` skips the jobs of in-flight batches not yet started.
   void shut_down(bool cancel);

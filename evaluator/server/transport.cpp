@@ -18,7 +18,7 @@
 
 namespace eros::evaluator {
 
-void serve_stdio(Server& server) { server.serve(STDIN_FILENO, STDOUT_FILENO); }
+bool serve_stdio(Server& server) { return server.serve(STDIN_FILENO, STDOUT_FILENO); }
 
 namespace {
 struct Connection {

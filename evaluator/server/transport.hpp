@@ -10,7 +10,8 @@
 namespace eros::evaluator {
 
 /// One client on stdin/stdout, until it ends its input or the server shuts down.
-void serve_stdio(Server& server);
+/// False when writing to stdout failed.
+bool serve_stdio(Server& server);
 
 /// Listens on 127.0.0.1:`port` (0: any free port) and serves every connection on its own
 /// thread, at most `max_clients` at once (more get an error line and are closed), until

@@ -272,6 +272,13 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene", "[e2e]") {
       {R"(eval --settings '{"sls":{"enabled":1}}')", "'sls.enabled' must be true or false"},
       {R"(eval --settings '{"sls":{"learning_period_s":-1}}')", "sls.learning_period_s"},
       {R"(eval --settings '{"disturbance":{"push_count":-2}}')", "disturbance.push_count"},
+      {"eval --genome 1.5,1.5,1.5,1.5,1.5,1.5,1.5,", "S8 ('') is not a number"},  // a trailing comma
+      {"eval --genome 1.5,,1.5,1.5,1.5,1.5,1.5", "S2 ('') is not a number"},
+      {"eval --settings @/tmp", "'/tmp' is a directory, not a file"},
+      {"eval --settings @/nonexistent.json", "'/nonexistent.json' does not exist"},
+      {"eval --seconds 1e-300", "seconds must be at least one control tick"},
+      {"eval --solver fastest", "--solver must be 'joint_space' or 'sequential_impulse'"},
+      {"eval --servo motor", "choose the sequential_impulse solver"},
   };
   for (const auto& [arguments, expected] : cases) {
     INFO(arguments);
@@ -371,6 +378,10 @@ TEST_CASE("eros evolve rejects bad arguments", "[e2e]") {
       {"evolve --resume /nonexistent/run.jsonl", "no checkpoint"},
       {"evolve --resume x.jsonl --seed 3", "drop --seed"},
       {"evolve --out /dev/null", "exists: continue it with --resume"},
+      {"evolve --resume x.jsonl --out y.jsonl", "drop --out"},
+      {"evolve --resume x.jsonl --overwrite", "drop --overwrite"},
+      {"evolve --config /tmp", "'/tmp' is a directory"},
+      {"evolve --seed 18446744073709551616", "below 2^64"},
   };
   for (const auto& [arguments, expected] : cases) {
     INFO(arguments);
@@ -407,6 +418,38 @@ TEST_CASE("every verb has --help", "[e2e]") {
   CHECK_THAT(top.out, Catch::Contains("stand") && Catch::Contains("bench") && Catch::Contains("serve"));
 }
 
+TEST_CASE("a failed write is an error, not a success: stdout and traces on a full device", "[e2e]") {
+  // /dev/full takes no byte: every verb that prints must say so and exit non-zero.
+  for (const char* arguments : {"model > /dev/full", "stand --seconds 0.1 > /dev/full", "eval --seconds 0.1 > /dev/full",
+                                "eval --list-settings > /dev/full", "--version > /dev/full"}) {
+    INFO(arguments);
+    const Run r = run(arguments);
+    CHECK(r.exit_code == 1);
+    if (std::string(arguments).rfind("--version", 0) != 0) CHECK_THAT(r.err, Catch::Contains("writing standard output failed"));
+  }
+  const Run trace = run("eval --seconds 0.1 --trace /dev/full");
+  CHECK(trace.exit_code == 1);
+  CHECK_THAT(trace.err, Catch::Contains("writing the trace failed after 0 complete lines"));
+  CHECK(trace.out.empty());  // no result line for an episode whose trace was lost
+
+  const TempDir dir("eros_cli_test");
+  const std::string requests = dir.file("requests.jsonl");
+  std::ofstream(requests) << R"({"type":"status","id":"s"})" << '\n';
+  const Run serve = run("serve --threads 1 < " + requests + " > /dev/full");
+  CHECK(serve.exit_code == 1);
+  CHECK_THAT(serve.err, Catch::Contains("writing standard output failed"));
+}
+
+TEST_CASE("eros --version names the version, the build's commit and Bullet", "[e2e]") {
+  const Run r = run("--version");
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["eros"] == "0.1.0");
+  CHECK(j["commit"].get<std::string>().size() >= 7);  // a git describe, or "unknown" outside a checkout
+  CHECK(j["bullet"].get<int>() >= 300);                // 3.24 reports 324
+  CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
+}
+
 TEST_CASE("bad arguments get a message and exit code 2", "[e2e]") {
   const std::pair<const char*, const char*> cases[] = {
       {"stand --seconds abc", "seconds"},
@@ -417,6 +460,7 @@ TEST_CASE("bad arguments get a message and exit code 2", "[e2e]") {
       {"stand --no-such-flag", "no-such-flag"},
       {"stand extra", "unexpected argument 'extra'"},
       {"model --urdf /nonexistent/eros.urdf", "/nonexistent/eros.urdf"},
+      {"model --urdf /tmp", "is a directory, not a URDF file"},
       {"bench --repeats 0", "repeats"},
       {"fly", "unknown verb 'fly'"},
       {"", "usage"},

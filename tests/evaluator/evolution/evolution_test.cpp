@@ -177,3 +177,24 @@ TEST_CASE("resume without a checkpoint is a clear error") {
   CHECK_THROWS_WITH(evaluator::Evolution::resume(eros_model(), pool, dir.file("never-written.jsonl")),
                     Catch::Contains("no checkpoint"));
 }
+
+TEST_CASE("a config's numbers are range-checked before conversion: nothing wraps, nothing is replaced") {
+  const eros::evaluator::EvolutionSettings base;
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"ga": {"population": 4294967298}})", "ga field 'population' is out of range"},
+      {R"({"ga": {"generations": -4294967296}})", "ga field 'generations' is out of range"},
+      {R"({"runs": 4294967297})", "'runs' must be an integer in [1, 1000]"},
+      {R"({"runs": 0})", "'runs' must be an integer in [1, 1000]"},
+      {R"({"seed": "-1"})", "'seed' must be a non-negative integer below 2^64, got '-1'"},
+      {R"({"seed": "abc"})", "got 'abc'"},
+      {R"({"seed": "18446744073709551616"})", "below 2^64"},
+      {R"({"seed": -3})", "'seed' must be a non-negative integer"},
+      {R"({"ga": {"genes": 3}})", "unknown ga field 'genes'"},
+  };
+  for (const auto& [config, expected] : cases) {
+    INFO(config);
+    CHECK_THROWS_WITH(eros::evaluator::apply_config(base, nlohmann::json::parse(config)), Catch::Contains(expected));
+  }
+  CHECK(eros::evaluator::apply_config(base, nlohmann::json::parse(R"({"seed": "18446744073709551615"})")).seed ==
+        18446744073709551615ULL);
+}
