@@ -1,6 +1,7 @@
 #include "ga/ssga.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -158,17 +159,52 @@ nlohmann::json SteadyStateGa::to_json() const {
 
 SteadyStateGa SteadyStateGa::from_json(const nlohmann::json& j) {
   try {
+    // Every field checked before it is trusted: a checkpoint may be cut, edited or foreign.
+    auto word = [](const nlohmann::json& text, const char* what) {
+      std::uint64_t value = 0;
+      const std::string s = text.get<std::string>();
+      const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
+      if (s.empty() || error != std::errc() || end != s.data() + s.size())
+        throw std::invalid_argument(std::string(what) + " is not a 64-bit word: '" + s + "'");
+      return value;
+    };
     SteadyStateGa ga(ga_settings_from_json(j.at("settings")),
                      {j.at("lower").get<std::vector<double>>(), j.at("upper").get<std::vector<double>>()},
-                     std::stoull(j.at("seed").get<std::string>()));
+                     word(j.at("seed"), "seed"));
     Random::State s;
-    for (int k = 0; k < 4; ++k) s[k] = std::stoull(j.at("random_state").at(k).get<std::string>());
+    if (j.at("random_state").size() != 4) throw std::invalid_argument("random_state must hold 4 words");
+    for (int k = 0; k < 4; ++k) s[k] = word(j.at("random_state").at(k), "random_state");
+    if (s[0] == 0 && s[1] == 0 && s[2] == 0 && s[3] == 0) throw std::invalid_argument("random_state is all zero");
     ga.random_ = Random::from_state(s);
-    ga.generation_ = j.at("generation").get<int>();
-    ga.evaluations_ = j.at("evaluations").get<long long>();
-    for (const auto& i : j.at("population"))
-      ga.population_.push_back({i.at("genome").get<std::vector<double>>(), i.at("fitness").get<double>(),
-                                i.at("id").get<long long>()});
+    const long long generation = j.at("generation").get<long long>(), evaluations = j.at("evaluations").get<long long>();
+    const GaSettings& settings = ga.settings_;
+    if (generation < 0 || generation > settings.generations)
+      throw std::invalid_argument("generation " + std::to_string(generation) + " is outside [0, " +
+                                  std::to_string(settings.generations) + "]");
+    // The initial population, then λ offspring per generation: the count follows from the generation.
+    const long long expected = static_cast<long long>(settings.population) + generation * settings.offspring;
+    if (evaluations != expected)
+      throw std::invalid_argument("evaluations " + std::to_string(evaluations) + " do not match generation " +
+                                  std::to_string(generation) + " (expected " + std::to_string(expected) + ")");
+    ga.generation_ = static_cast<int>(generation);
+    ga.evaluations_ = evaluations;
+    const auto& population = j.at("population");
+    if (static_cast<int>(population.size()) != settings.population)
+      throw std::invalid_argument("the population holds " + std::to_string(population.size()) + " individuals, not " +
+                                  std::to_string(settings.population));
+    for (const auto& i : population) {
+      Individual individual{i.at("genome").get<std::vector<double>>(), i.at("fitness").get<double>(), i.at("id").get<long long>()};
+      if (individual.genome.size() != ga.bounds_.lower.size())
+        throw std::invalid_argument("a genome has " + std::to_string(individual.genome.size()) + " genes, not " +
+                                    std::to_string(ga.bounds_.lower.size()));
+      for (std::size_t g = 0; g < individual.genome.size(); ++g)
+        if (!(individual.genome[g] >= ga.bounds_.lower[g] && individual.genome[g] <= ga.bounds_.upper[g]))
+          throw std::invalid_argument("gene " + std::to_string(g + 1) + " of individual " + std::to_string(individual.id) +
+                                      " is outside its bounds");
+      if (std::isnan(individual.fitness)) throw std::invalid_argument("a fitness is not a number");
+      if (individual.id < 0 || individual.id >= evaluations) throw std::invalid_argument("an individual's id is out of range");
+      ga.population_.push_back(std::move(individual));
+    }
     return ga;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("GA state: ") + e.what());

@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
@@ -11,8 +12,26 @@
 
 namespace eros::evaluator {
 
-EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : path_(path) {
-  const std::string lock_path = path + ".lock";
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t hash) {
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+std::string hex(std::uint64_t value) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(value));
+  return text;
+}
+
+EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes, std::uint64_t kept_hash,
+                         const std::string& remove_first)
+    : path_(path) {
+  std::error_code resolve_error;
+  const std::filesystem::path real = std::filesystem::weakly_canonical(path, resolve_error);
+  const std::string lock_path = (resolve_error ? std::filesystem::path(path) : real).string() + ".lock";
   lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
   if (lock_fd_ < 0) throw std::runtime_error("cannot create the lock file '" + lock_path + "'");
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -22,6 +41,10 @@ EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : pa
   }
   std::error_code error;
   if (keep_bytes == 0) {
+    if (!remove_first.empty() && std::filesystem::exists(remove_first, error)) {
+      std::filesystem::remove(remove_first, error);
+      if (error) throw std::runtime_error("cannot remove the old checkpoint '" + remove_first + "': " + error.message());
+    }
     std::ofstream create(path, std::ios::trunc);
     if (!create) throw std::runtime_error("cannot write the events file '" + path + "'");
   } else {
@@ -36,6 +59,7 @@ EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes) : pa
   out_.open(path, std::ios::app | std::ios::binary);
   if (!out_) throw std::runtime_error("cannot append to the events file '" + path + "'");
   bytes_ = keep_bytes;
+  hash_ = keep_bytes == 0 ? kFnvOffset : kept_hash;
 }
 
 EventWriter::~EventWriter() {
@@ -43,7 +67,11 @@ EventWriter::~EventWriter() {
 }
 
 EventWriter::EventWriter(EventWriter&& other) noexcept
-    : path_(std::move(other.path_)), out_(std::move(other.out_)), bytes_(other.bytes_), lock_fd_(other.lock_fd_) {
+    : path_(std::move(other.path_)),
+      out_(std::move(other.out_)),
+      bytes_(other.bytes_),
+      hash_(other.hash_),
+      lock_fd_(other.lock_fd_) {
   other.lock_fd_ = -1;
 }
 
@@ -53,6 +81,7 @@ void EventWriter::write(nlohmann::json event) {
   out_ << line << std::flush;
   if (!out_) throw std::runtime_error("write to the events file '" + path_ + "' failed");
   bytes_ += line.size();
+  hash_ = fnv1a(line, hash_);
 }
 
 std::string utc_now() {

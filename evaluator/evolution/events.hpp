@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -18,27 +19,39 @@ constexpr int kEventSchema = 1;
 inline const char* const kTimingFields[] = {"wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads",
                                             "host_threads"};
 
+/// 64-bit FNV-1a of `bytes`, continued from `hash`: the fingerprint a checkpoint keeps of
+/// the events file's prefix, and of its own content.
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t hash = kFnvOffset);
+std::string hex(std::uint64_t value);
+
 class EventWriter {
  public:
-  /// Opens `path` for appending after truncating it to `keep_bytes` (0: a new file).
-  /// Holds an exclusive lock on `path`.lock while it lives, so that a second process
-  /// cannot write the same file. Throws std::runtime_error naming the file when it cannot
-  /// be opened or is locked.
-  EventWriter(const std::string& path, std::uint64_t keep_bytes);
+  /// Opens `path` for appending after truncating it to `keep_bytes` (0: a new file) whose
+  /// fingerprint (fnv1a) is `kept_hash`. Holds an exclusive lock on the file (through
+  /// `REAL_PATH.lock`, the path with symlinks resolved, so that two names for one file
+  /// share it) while it lives: a second process cannot write the same file. For a new
+  /// file, `remove_first` (the old checkpoint) is removed once the lock is held, before the
+  /// file is cut. Throws std::runtime_error naming the file when it cannot be opened or is
+  /// locked.
+  EventWriter(const std::string& path, std::uint64_t keep_bytes, std::uint64_t kept_hash = kFnvOffset,
+              const std::string& remove_first = {});
   ~EventWriter();
   EventWriter(const EventWriter&) = delete;
   EventWriter& operator=(const EventWriter&) = delete;
   EventWriter(EventWriter&& other) noexcept;
   /// Writes one event line (adds "schema") and flushes it.
   void write(nlohmann::json event);
-  /// Bytes in the file after the last write.
+  /// Bytes in the file after the last write, and their fingerprint.
   std::uint64_t bytes() const { return bytes_; }
+  std::uint64_t hash() const { return hash_; }
   const std::string& path() const { return path_; }
 
  private:
   std::string path_;
   std::ofstream out_;
   std::uint64_t bytes_ = 0;
+  std::uint64_t hash_ = kFnvOffset;
   int lock_fd_ = -1;
 };
 

@@ -77,17 +77,18 @@ EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& con
 std::string checkpoint_path(const std::string& events_path) { return events_path + ".checkpoint.json"; }
 
 Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
-                     const std::string& events_path, std::uint64_t keep_bytes)
+                     const std::string& events_path, std::uint64_t keep_bytes, std::uint64_t kept_hash)
     : model_(model),
       pool_(pool),
       settings_(checked(settings)),
       problem_(settings_.episode.genes),
-      events_(events_path, keep_bytes),
+      // A new file: the old checkpoint goes first, so no resume can pair it with the new events.
+      events_(events_path, keep_bytes, kept_hash, keep_bytes == 0 ? checkpoint_path(events_path) : std::string()),
       start_s_(now_s()) {}
 
 Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
                      const std::string& events_path)
-    : Evolution(model, pool, settings, events_path, 0) {
+    : Evolution(model, pool, settings, events_path, 0, kFnvOffset) {
   for (int r = 0; r < settings_.runs; ++r) {
     runs_.emplace_back(settings_.ga, problem_.bounds(), settings_.seed + static_cast<std::uint64_t>(r));
     details_.emplace_back();
@@ -102,28 +103,90 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
   }
 }
 
+namespace {
+
+// The checkpoint's checksum: the fingerprint of its JSON without the checksum itself.
+std::string checkpoint_checksum(nlohmann::json checkpoint) {
+  checkpoint.erase("checksum");
+  return hex(fnv1a(checkpoint.dump()));
+}
+
+// The fingerprint of the first `bytes` of a file, read in blocks.
+std::uint64_t prefix_hash(const std::string& path, std::uint64_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read the events file '" + path + "'");
+  std::uint64_t hash = kFnvOffset;
+  std::string block(1 << 16, '\0');
+  while (bytes > 0) {
+    const auto want = static_cast<std::streamsize>(std::min<std::uint64_t>(bytes, block.size()));
+    in.read(block.data(), want);
+    if (in.gcount() != want) throw std::runtime_error("the events file '" + path + "' is shorter than its checkpoint says");
+    hash = fnv1a(std::string_view(block.data(), static_cast<std::size_t>(want)), hash);
+    bytes -= static_cast<std::uint64_t>(want);
+  }
+  return hash;
+}
+
+}  // namespace
+
 Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path) {
   const std::string path = checkpoint_path(events_path);
   std::ifstream file(path);
   if (!file) throw std::runtime_error("no checkpoint '" + path + "' to resume from");
-  nlohmann::json checkpoint;
+  auto refuse = [&](const std::string& why) {
+    return std::runtime_error("checkpoint '" + path + "' is not usable, nothing was changed: " + why);
+  };
   try {
-    checkpoint = nlohmann::json::parse(file);
+    const nlohmann::json checkpoint = nlohmann::json::parse(file);
+    if (!checkpoint.is_object()) throw refuse("it is not a JSON object");
+    if (checkpoint.value("schema", -1) != kCheckpointSchema)
+      throw refuse("schema " + checkpoint.value("schema", nlohmann::json(nullptr)).dump() + ", this eros reads schema " +
+                   std::to_string(kCheckpointSchema));
+    if (checkpoint.value("checksum", std::string()) != checkpoint_checksum(checkpoint))
+      throw refuse("its checksum does not match its content (cut or edited)");
     const EvolutionSettings settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
-    Evolution evolution(model, pool, settings, events_path, checkpoint.at("events_bytes").get<std::uint64_t>());
-    for (const auto& state : checkpoint.at("runs")) evolution.runs_.push_back(ga::SteadyStateGa::from_json(state));
-    for (const auto& run : checkpoint.at("details")) {
-      std::map<long long, nlohmann::json> details;
-      for (const auto& [id, value] : run.items()) details[std::stoll(id)] = value;
-      evolution.details_.push_back(std::move(details));
+    if (const std::string why = validate(settings); !why.empty()) throw refuse("its settings: " + why);
+    const WalkingProblem problem(settings.episode.genes);
+    std::vector<ga::SteadyStateGa> runs;
+    for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::SteadyStateGa::from_json(state));
+    if (static_cast<int>(runs.size()) != settings.runs) throw refuse("its runs do not match its settings");
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      if (runs[r].seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
+      if (ga::to_json(runs[r].settings()) != ga::to_json(settings.ga) || runs[r].bounds().lower != problem.bounds().lower ||
+          runs[r].bounds().upper != problem.bounds().upper)
+        throw refuse("run " + std::to_string(r) + " has other GA settings or gene bounds than the evolution's");
     }
-    if (static_cast<int>(evolution.runs_.size()) != settings.runs || evolution.details_.size() != evolution.runs_.size())
-      throw std::runtime_error("the checkpoint's runs do not match its settings");
+    std::vector<std::map<long long, nlohmann::json>> details;
+    for (const auto& run : checkpoint.at("details")) {
+      std::map<long long, nlohmann::json> d;
+      for (const auto& [id, value] : run.items()) d[std::stoll(id)] = value;
+      details.push_back(std::move(d));
+    }
+    if (details.size() != runs.size()) throw refuse("its details do not match its runs");
+    // The events file must begin with exactly the bytes the checkpoint saw.
+    if (!checkpoint.at("events_bytes").is_number_unsigned()) throw refuse("events_bytes is not a byte count");
+    const auto events_bytes = checkpoint.at("events_bytes").get<std::uint64_t>();
+    std::error_code error;
+    const auto size = std::filesystem::file_size(events_path, error);
+    if (error) throw refuse("cannot read the events file '" + events_path + "': " + error.message());
+    if (events_bytes == 0 || events_bytes > size)
+      throw refuse("it records " + std::to_string(events_bytes) + " bytes of events, the file '" + events_path + "' has " +
+                   std::to_string(size));
+    const std::uint64_t kept_hash = prefix_hash(events_path, events_bytes);
+    if (hex(kept_hash) != checkpoint.at("events_fnv1a").get<std::string>())
+      throw refuse("the events file '" + events_path + "' does not begin with the events it recorded (another run's "
+                   "checkpoint, or an edited file)");
+    // Verified: now the events file may be cut back to the checkpoint.
+    Evolution evolution(model, pool, settings, events_path, events_bytes, kept_hash);
+    evolution.runs_ = std::move(runs);
+    evolution.details_ = std::move(details);
     return evolution;
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("checkpoint '" + path + "' is not usable: " + e.what());
+    throw refuse(e.what());
   } catch (const std::invalid_argument& e) {
-    throw std::runtime_error("checkpoint '" + path + "' is not usable: " + e.what());
+    throw refuse(e.what());
+  } catch (const std::out_of_range& e) {
+    throw refuse(e.what());
   }
 }
 
@@ -137,11 +200,13 @@ void Evolution::save_checkpoint() const {
     for (const auto& [id, value] : d) run[std::to_string(id)] = value;
     details.push_back(run);
   }
-  const nlohmann::json checkpoint = {{"schema", kEventSchema},
-                                     {"events_bytes", events_.bytes()},
-                                     {"settings", to_json(settings_)},
-                                     {"runs", runs},
-                                     {"details", details}};
+  nlohmann::json checkpoint = {{"schema", kCheckpointSchema},
+                               {"events_bytes", events_.bytes()},
+                               {"events_fnv1a", hex(events_.hash())},
+                               {"settings", to_json(settings_)},
+                               {"runs", runs},
+                               {"details", details}};
+  checkpoint["checksum"] = checkpoint_checksum(checkpoint);
   // Temp file + rename: a reader (or a resume after SIGKILL) sees the old or the new one, whole.
   const std::string path = checkpoint_path(events_.path());
   const std::string temp = path + ".tmp";

@@ -47,6 +47,10 @@ struct EvolutionProgress {
 enum class EvolutionStatus { finished, interrupted };
 
 /// The checkpoint that belongs to an events file.
+/// 2: with the checksum and the events file's fingerprint (schema 1 checkpoints cannot be
+/// verified and are refused).
+constexpr int kCheckpointSchema = 2;
+
 std::string checkpoint_path(const std::string& events_path);
 
 class Evolution {
@@ -54,8 +58,11 @@ class Evolution {
   /// A new evolution writing `events_path` (replaced if it exists).
   Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
             const std::string& events_path);
-  /// Continues from the checkpoint of `events_path`. Throws std::runtime_error naming the
-  /// file when there is no usable checkpoint.
+  /// Continues from the checkpoint of `events_path`, after verifying it whole: its schema
+  /// and checksum, every GA state's ranges, and that the events file's first bytes are the
+  /// ones it recorded (so a checkpoint of another run, or an edited events file, is
+  /// refused). Throws std::runtime_error naming what is wrong, and then nothing was
+  /// written: the events file is cut back to the checkpoint only after all of that.
   static Evolution resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path);
 
   const EvolutionSettings& settings() const { return settings_; }
@@ -67,7 +74,7 @@ class Evolution {
 
  private:
   Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
-            const std::string& events_path, std::uint64_t keep_bytes);
+            const std::string& events_path, std::uint64_t keep_bytes, std::uint64_t kept_hash);
   void evaluate_and_record(const std::vector<int>& run_ids, const std::vector<std::vector<std::vector<double>>>& genomes,
                            std::vector<std::vector<double>>& fitness);
   void write_generation(int run_id, int replaced);
