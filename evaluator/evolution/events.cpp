@@ -4,7 +4,9 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
@@ -29,15 +31,14 @@ std::string hex(std::uint64_t value) {
 EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes, std::uint64_t kept_hash,
                          const std::string& remove_first)
     : path_(path) {
-  std::error_code resolve_error;
-  const std::filesystem::path real = std::filesystem::weakly_canonical(path, resolve_error);
-  const std::string lock_path = (resolve_error ? std::filesystem::path(path) : real).string() + ".lock";
-  lock_fd_ = ::open(lock_path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  if (lock_fd_ < 0) throw std::runtime_error("cannot create the lock file '" + lock_path + "'");
+  // The lock is on the file itself (flock: on its inode), so every name for it, a symlink
+  // too, meets the same lock, and no lock file is left behind.
+  lock_fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock_fd_ < 0) throw std::runtime_error("cannot open the events file '" + path + "': " + std::strerror(errno));
   if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
     ::close(lock_fd_);
     lock_fd_ = -1;
-    throw std::runtime_error("another process is writing the events file '" + path + "' (it holds '" + lock_path + "')");
+    throw std::runtime_error("another process is writing the events file '" + path + "' (it holds the file's lock)");
   }
   std::error_code error;
   if (keep_bytes == 0) {

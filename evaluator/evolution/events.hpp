@@ -28,9 +28,9 @@ std::string hex(std::uint64_t value);
 class EventWriter {
  public:
   /// Opens `path` for appending after truncating it to `keep_bytes` (0: a new file) whose
-  /// fingerprint (fnv1a) is `kept_hash`. Holds an exclusive lock on the file (through
-  /// `REAL_PATH.lock`, the path with symlinks resolved, so that two names for one file
-  /// share it) while it lives: a second process cannot write the same file. For a new
+  /// fingerprint (fnv1a) is `kept_hash`. Holds an exclusive lock on the file itself (flock,
+  /// so two names for one file, a symlink too, share it) while it lives: a second process
+  /// cannot write the same file. For a new
   /// file, `remove_first` (the old checkpoint) is removed once the lock is held, before the
   /// file is cut. Throws std::runtime_error naming the file when it cannot be opened or is
   /// locked.

@@ -125,7 +125,7 @@ TEST_CASE("checkpoint: every corruption is refused, naming it, and changes no by
   CHECK_NOTHROW(evaluator::Evolution::resume(test::eros_model(), pool, events));
 }
 
-TEST_CASE("events: a new file removes the old checkpoint first; the lock follows the file through a symlink") {
+TEST_CASE("events: a new file removes the old checkpoint first; the lock is the file's own, through a symlink too") {
   const Dir dir("eros_events_lock_test");
   const std::string path = dir.file("run.jsonl"), stale = path + ".checkpoint.json";
   write(stale, "{\"schema\": 2}");
@@ -139,6 +139,7 @@ TEST_CASE("events: a new file removes the old checkpoint first; the lock follows
     CHECK(bytes_of(path).find("\"run\"") != std::string::npos);  // the refused writer cut nothing
     CHECK(writer.hash() == evaluator::fnv1a(bytes_of(path)));
   }
-  // The lock is gone with the writer.
+  // The lock is gone with the writer, and it left no lock file.
   CHECK_NOTHROW(evaluator::EventWriter(dir.file("alias.jsonl"), 0));
+  CHECK_FALSE(std::filesystem::exists(path + ".lock"));
 }
