@@ -51,7 +51,9 @@ int bench_command(int argc, char** argv) {
   settings.episode_seconds = number_option(args, "episode-seconds");
   settings.pool_evaluations = integer_option(args, "pool-evaluations");
   const int server_evaluations = integer_option(args, "server-evaluations");
-  if (server_evaluations < 0) throw UsageError("--server-evaluations must be >= 0");
+  // Bounded: the server benchmark keeps every request and result of a batch in memory.
+  if (server_evaluations < 0 || server_evaluations > 10000)
+    throw UsageError("--server-evaluations must be in [0, 10000], got " + std::to_string(server_evaluations));
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
   const bool terminal = isatty(STDERR_FILENO);

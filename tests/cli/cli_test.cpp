@@ -462,6 +462,7 @@ TEST_CASE("bad arguments get a message and exit code 2", "[e2e]") {
       {"model --urdf /nonexistent/eros.urdf", "/nonexistent/eros.urdf"},
       {"model --urdf /tmp", "is a directory, not a URDF file"},
       {"bench --repeats 0", "repeats"},
+      {"bench --only-server --server-evaluations 1000000000", "--server-evaluations must be in [0, 10000]"},
       {"fly", "unknown verb 'fly'"},
       {"", "usage"},
   };
