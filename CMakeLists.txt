@@ -55,9 +55,19 @@ eros_room(rnn)
 eros_room(ga)
 eros_room(evaluator/episode engine robot_model robot_model/cpg rnn ga)
 eros_room(evaluator/pool evaluator/episode)
-eros_room(evaluator/evolution evaluator/pool evaluator/episode ga)
+eros_room(evaluator/evolution evaluator/pool evaluator/episode ga generated)
 eros_room(evaluator/server evaluator/pool evaluator/episode)
 eros_room(evaluator/bench evaluator/server evaluator/pool evaluator/episode robot_model engine)
+
+# The build's version and git commit (`eros --version`, the run event), refreshed at every
+# build: "generated/eros_version.hpp" in the build tree.
+add_custom_target(eros_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${PROJECT_BINARY_DIR}/generated/eros_version.hpp
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${PROJECT_BINARY_DIR}/generated/eros_version.hpp)
+add_library(eros_build_info INTERFACE)
+target_include_directories(eros_build_info INTERFACE ${PROJECT_BINARY_DIR})
+add_dependencies(eros_build_info eros_version_header)
 
 add_subdirectory(engine)
 add_subdirectory(robot_model)

@@ -7,7 +7,7 @@
 #include <LinearMath/btScalar.h>
 
 #include "cli/common.hpp"
-#include "eros_version.hpp"
+#include "generated/eros_version.hpp"
 
 namespace {
 

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "evaluator/episode/result_json.hpp"
+#include "generated/eros_version.hpp"
 #include "evaluator/episode/settings_json.hpp"
 
 namespace eros::evaluator {
@@ -95,7 +96,8 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
     events_.write({{"event", "run"},
                    {"run_id", r},
                    {"seed", std::to_string(settings_.seed + r)},
-                   {"version", "0.1.0"},
+                   {"version", EROS_VERSION},
+                   {"commit", EROS_GIT_COMMIT},
                    {"threads", pool.threads()},
                    {"host_threads", std::thread::hardware_concurrency()},
                    {"started_utc", utc_now()},
