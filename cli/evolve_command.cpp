@@ -102,6 +102,9 @@ int evolve_command(int argc, char** argv) {
   evaluator::Evolution evolution = resuming ? evaluator::Evolution::resume(model, pool, out)
                                             : evaluator::Evolution(model, pool, settings, out);
 
+  if (evolution.restarted())
+    std::cerr << "eros evolve: '" << out << "' has no checkpoint and no finished generation (stopped in generation 0): "
+              << "started again from its run events, with the same settings\n";
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   const bool terminal = isatty(STDERR_FILENO);

@@ -131,8 +131,56 @@ std::uint64_t prefix_hash(const std::string& path, std::uint64_t bytes) {
 
 }  // namespace
 
+Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
+                                             const std::string& events_path) {
+  const std::string checkpoint = checkpoint_path(events_path);
+  auto refuse = [&](const std::string& why) {
+    return std::runtime_error("no checkpoint '" + checkpoint + "' to resume from, and " + why + "; nothing was changed");
+  };
+  std::ifstream in(events_path, std::ios::binary);
+  if (!in) throw refuse("the events file '" + events_path + "' cannot be read");
+  std::vector<nlohmann::json> run_events;
+  std::string line;
+  while (std::getline(in, line)) {
+    const bool complete = !in.eof();  // the last line of a killed run may be cut
+    nlohmann::json event;
+    try {
+      event = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception&) {
+      if (complete) throw refuse("the events file '" + events_path + "' holds a line that is not JSON");
+      break;
+    }
+    const std::string kind = event.is_object() ? event.value("event", std::string()) : std::string();
+    if (kind == "generation" || kind == "done")
+      throw refuse("the events file '" + events_path + "' has finished generations (was the checkpoint removed?)");
+    if (kind == "run") run_events.push_back(event);
+  }
+  if (run_events.empty()) throw refuse("'" + events_path + "' holds no run event (not an eros events file?)");
+  try {
+    const EvolutionSettings settings = apply_config(EvolutionSettings{}, run_events.front().at("settings"));
+    if (const std::string why = validate(settings); !why.empty()) throw refuse("its run event's settings: " + why);
+    if (static_cast<int>(run_events.size()) > settings.runs) throw refuse("it has more run events than runs");
+    for (std::size_t r = 0; r < run_events.size(); ++r)
+      if (run_events[r].at("settings") != run_events.front().at("settings") ||
+          run_events[r].at("seed").get<std::string>() != std::to_string(settings.seed + r))
+        throw refuse("its run events disagree");
+    // Killed in generation 0, before the first checkpoint: the same settings start it again,
+    // and as the evolution is deterministic the finished file is an unbroken run's.
+    Evolution evolution(model, pool, settings, events_path);
+    evolution.restarted_ = true;
+    return evolution;
+  } catch (const nlohmann::json::exception& e) {
+    throw refuse(std::string("its run event is not usable: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw refuse(std::string("its run event is not usable: ") + e.what());
+  }
+}
+
 Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path) {
   const std::string path = checkpoint_path(events_path);
+  std::error_code exists_error;
+  if (!std::filesystem::exists(path, exists_error) && std::filesystem::exists(events_path, exists_error))
+    return restart_from_run_events(model, pool, events_path);
   std::ifstream file(path);
   if (!file) throw std::runtime_error("no checkpoint '" + path + "' to resume from");
   auto refuse = [&](const std::string& why) {

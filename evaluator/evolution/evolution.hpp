@@ -63,7 +63,12 @@ class Evolution {
   /// ones it recorded (so a checkpoint of another run, or an edited events file, is
   /// refused). Throws std::runtime_error naming what is wrong, and then nothing was
   /// written: the events file is cut back to the checkpoint only after all of that.
+  /// An events file without a checkpoint (a run killed in generation 0, before the first
+  /// checkpoint) is started again from its run events' settings, cleanly; with finished
+  /// generations and no checkpoint it is refused.
   static Evolution resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path);
+  /// True when resume() started the run again from its run events (see there).
+  bool restarted() const { return restarted_; }
 
   const EvolutionSettings& settings() const { return settings_; }
   /// Runs until every run has all its generations, or `stop` becomes true (then the
@@ -75,6 +80,8 @@ class Evolution {
  private:
   Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
             const std::string& events_path, std::uint64_t keep_bytes, std::uint64_t kept_hash);
+  static Evolution restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
+                                           const std::string& events_path);
   void evaluate_and_record(const std::vector<int>& run_ids, const std::vector<std::vector<std::vector<double>>>& genomes,
                            std::vector<std::vector<double>>& fitness);
   void write_generation(int run_id, int replaced);
@@ -91,6 +98,7 @@ class Evolution {
   /// Result fields of the current population members, per run, by individual id.
   std::vector<std::map<long long, nlohmann::json>> details_;
   long long evaluations_this_process_ = 0;
+  bool restarted_ = false;
   double start_s_ = 0;
 };
 

@@ -143,3 +143,38 @@ TEST_CASE("events: a new file removes the old checkpoint first; the lock is the 
   CHECK_NOTHROW(evaluator::EventWriter(dir.file("alias.jsonl"), 0));
   CHECK_FALSE(std::filesystem::exists(path + ".lock"));
 }
+
+TEST_CASE("resume: a run stopped in generation 0, before any checkpoint, starts again and ends as an unbroken run") {
+  const Dir dir("eros_generation0_test");
+  const std::string whole = dir.file("whole.jsonl"), killed = dir.file("killed.jsonl");
+  evolve(tiny(5), whole);
+  // The killed run: its run event, two evaluations and half a line, no checkpoint.
+  std::ifstream in(whole);
+  std::string line, prefix;
+  for (int i = 0; i < 3 && std::getline(in, line); ++i) prefix += line + "\n";
+  std::getline(in, line);
+  prefix += line.substr(0, line.size() / 2);
+  write(killed, prefix);
+  REQUIRE_FALSE(std::filesystem::exists(evaluator::checkpoint_path(killed)));
+  {
+    evaluator::EvaluationPool pool(test::eros_model(), 1);
+    evaluator::Evolution evolution = evaluator::Evolution::resume(test::eros_model(), pool, killed);
+    CHECK(evolution.restarted());
+    REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+  }
+  auto events = [](const std::string& path) {
+    std::vector<Json> out;
+    std::ifstream file(path);
+    std::string l;
+    while (std::getline(file, l)) out.push_back(evaluator::without_timing(Json::parse(l)));
+    return out;
+  };
+  CHECK(events(killed) == events(whole));
+  // With finished generations a missing checkpoint cannot be made up: refused, file unchanged.
+  std::filesystem::remove(evaluator::checkpoint_path(whole));
+  const std::string before = bytes_of(whole);
+  evaluator::EvaluationPool pool(test::eros_model(), 1);
+  CHECK_THROWS_WITH(evaluator::Evolution::resume(test::eros_model(), pool, whole),
+                    Catch::Contains("has finished generations") && Catch::Contains("nothing was changed"));
+  CHECK(bytes_of(whole) == before);
+}
