@@ -239,12 +239,9 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
     PdServoLaw law;
     if (!servo || !servo->pd_law(law))
       throw std::invalid_argument("joint-space solver: a multibody constraint that is not a PD servo");
-    const double resistance = law.kp * h + law.kd;
     const double angle = body.getJointPosMultiDof(law.link)[0];
-    // The implicit PD law p = h·kp·(target − θ) − h·(kp·h + kd)·ω′ (engine/pd_servo.hpp), with
-    // its speed target clamped to the servo's no-load speed.
-    const double target_speed = std::clamp(law.kp * (law.target - angle) / resistance, -law.max_speed_rad_s, law.max_speed_rad_s);
-    servos_.push_back({6 + body.getLink(law.link).m_dofOffset, h * resistance, target_speed, law.max_torque_nm * h, 0});
+    servos_.push_back({6 + body.getLink(law.link).m_dofOffset, h * pd_resistance(law, h), pd_target_speed(law, angle, h),
+                       law.max_torque_nm * h, 0});
   }
 
   contacts_.clear();

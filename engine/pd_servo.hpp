@@ -3,6 +3,8 @@
 // servo's PD law this step, which that solver folds into the mass matrix instead of solving
 // it as a constraint row.
 
+#include <algorithm>
+
 namespace eros::engine {
 
 struct PdServoLaw {
@@ -13,6 +15,15 @@ struct PdServoLaw {
   double max_torque_nm = 0;      ///< |τ| limit
   double max_speed_rad_s = 0;    ///< the law's speed target is clamped to ±this
 };
+
+/// The implicit PD law over a step h, τ = kp·(target − θ′) − kd·ω′ with θ′ = θ + h·ω′: the
+/// impulse is p = h·(kp·h + kd)·(v* − ω′). Both solvers take it from here: Bullet's as a soft
+/// row (robot_model/joint_servo.cpp), the joint-space solver in the mass matrix.
+inline double pd_resistance(const PdServoLaw& law, double h) { return law.kp * h + law.kd; }  ///< kp·h + kd
+/// v* = kp·(target − θ)/(kp·h + kd), clamped to the servo's no-load speed.
+inline double pd_target_speed(const PdServoLaw& law, double angle, double h) {
+  return std::clamp(law.kp * (law.target - angle) / pd_resistance(law, h), -law.max_speed_rad_s, law.max_speed_rad_s);
+}
 
 class PdServo {
  public:

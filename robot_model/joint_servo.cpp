@@ -60,15 +60,14 @@ void JointServo::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
     const btScalar kp = static_cast<btScalar>(gain_per_s_) * h;
     const btScalar position_term = btScalar(1) * (static_cast<btScalar>(target_rad_) - angle) / h;
     target_speed = kp * position_term + speed + btScalar(1) * (btScalar(0) - speed);
+    target_speed = std::clamp(target_speed, -speed_limit, speed_limit);  // the servo's no-load speed
   } else {
-    // Implicit PD: impulse p = h·kp·(target − θ) − h·(kp·h + kd)·ω′, i.e. ω′ = v* − c·p with
-    // v* = kp·(target − θ)/(kp·h + kd) and c = 1/(h·(kp·h + kd)).
-    const btScalar stiffness = static_cast<btScalar>(kp_nm_per_rad_), damping = static_cast<btScalar>(kd_nms_per_rad_);
-    const btScalar resistance = stiffness * h + damping;
-    target_speed = stiffness * (static_cast<btScalar>(target_rad_) - angle) / resistance;
-    compliance = btScalar(1) / (h * resistance);
+    // Implicit PD (engine/pd_servo.hpp): ω′ = v* − c·p with c = 1/(h·(kp·h + kd)).
+    engine::PdServoLaw law;
+    pd_law(law);
+    target_speed = engine::pd_target_speed(law, angle, h);
+    compliance = btScalar(1) / (h * engine::pd_resistance(law, h));
   }
-  target_speed = std::clamp(target_speed, -speed_limit, speed_limit);  // the servo's no-load speed
 
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   // No second body: the fixed solver body stands in while the row is filled (it adds exact
