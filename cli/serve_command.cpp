@@ -30,6 +30,9 @@ int serve_command(int argc, char** argv) {
       ("max-queued-batches", "Most batches one client may have waiting", cxxopts::value<std::string>()->default_value("64"))
       ("write-timeout", "Seconds a client may take no output before it is dropped",
        cxxopts::value<std::string>()->default_value("60"))
+      ("idle-timeout", "TCP: seconds a client may send no request, with no batch of its own running, before it is "
+                       "closed (0: never)",
+       cxxopts::value<std::string>()->default_value("300"))
       ("on-term", "On SIGTERM/SIGINT: finish or cancel the in-flight batches (a second signal exits at once)",
        cxxopts::value<std::string>()->default_value("finish"))
       ("sls", "Default of the stability learning system for requests: on or off (default off)",
@@ -53,6 +56,9 @@ int serve_command(int argc, char** argv) {
   settings.max_queued_batches = static_cast<std::size_t>(max_queued);
   settings.write_stall_timeout_s = number_option(args, "write-timeout");
   if (!(settings.write_stall_timeout_s > 0)) throw UsageError("--write-timeout must be positive");
+  settings.idle_timeout_s = number_option(args, "idle-timeout");
+  if (!(settings.idle_timeout_s >= 0 && settings.idle_timeout_s <= 1e7))
+    throw UsageError("--idle-timeout must be in [0, 1e7] seconds");
   settings.limits.max_batch = static_cast<std::size_t>(max_batch);
   settings.max_line_bytes = static_cast<std::size_t>(max_line);
   const std::string on_term = string_option(args, "on-term");

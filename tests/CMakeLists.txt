@@ -23,6 +23,7 @@ add_executable(eros_tests
   evaluator/evolution/checkpoint_test.cpp
   evaluator/server/protocol_test.cpp
   evaluator/server/server_test.cpp
+  evaluator/server/transport_test.cpp
   evaluator/bench/benchmark_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <climits>
 #include <deque>
+#include <sstream>
 #include <thread>
 
 #include "evaluator/episode/result_json.hpp"
@@ -74,10 +75,17 @@ std::string validate(const ServerSettings& s) {
   if (s.max_line_bytes < 64 || s.max_line_bytes > (std::size_t{1} << 30)) return "max_line_bytes must be in [64, 2^30]";
   if (s.max_queued_batches < 1 || s.max_queued_batches > 100000) return "max_queued_batches must be in [1, 100000]";
   if (!(s.write_stall_timeout_s > 0)) return "write_stall_timeout_s must be positive";
+  if (!(s.idle_timeout_s >= 0 && s.idle_timeout_s <= 1e7)) return "idle_timeout_s must be in [0, 1e7]";
   return validate(s.episode);
 }
 
 namespace {
+std::string format_seconds(double s) {
+  std::ostringstream out;
+  out << s;
+  return out.str();
+}
+
 const ServerSettings& checked(const ServerSettings& s) {
   if (const std::string why = validate(s); !why.empty()) throw std::invalid_argument("server settings: " + why);
   return s;
@@ -200,7 +208,7 @@ void Server::run_batches(Session& session) {
   }
 }
 
-bool Server::serve(int in_fd, int out_fd) {
+bool Server::serve(int in_fd, int out_fd, double idle_timeout_s) {
   Session session(out_fd);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -210,9 +218,19 @@ bool Server::serve(int in_fd, int out_fd) {
   std::thread executor([&] { run_batches(session); });
   LineReader reader(in_fd, settings_.max_line_bytes);
   std::string line;
+  auto last_request = std::chrono::steady_clock::now();  // or the end of its last batch
   for (;;) {
     if (session.broken || (check_terminate() && session.idle())) break;
     const LineReader::Status got = reader.next(line, 100);
+    const auto now = std::chrono::steady_clock::now();
+    if (got != LineReader::Status::timeout || !session.idle()) last_request = now;
+    if (idle_timeout_s > 0 && std::chrono::duration<double>(now - last_request).count() > idle_timeout_s) {
+      // An idle connection holds one of the server's client slots: free it, saying why.
+      write(session, error_response({nullptr, "idle_timeout",
+                                    "no request for " + format_seconds(idle_timeout_s) +
+                                        " s (the server's idle timeout); the connection is closed"}));
+      break;
+    }
     if (got == LineReader::Status::timeout) continue;
     if (got == LineReader::Status::eof || got == LineReader::Status::error) break;
     if (got == LineReader::Status::too_long) {

@@ -24,6 +24,7 @@ struct ServerSettings {
   std::size_t max_line_bytes = 1 << 20;     ///< a longer request line is refused
   std::size_t max_queued_batches = 64;      ///< per client, accepted and not yet started
   double write_stall_timeout_s = 60;        ///< a client that takes no output for this long is dropped
+  double idle_timeout_s = 300;              ///< TCP: a client with no request and no batch this long is closed; 0: never
   EpisodeSettings episode;                  ///< what a request does not override; its genes make the problem
   bool cancel_on_terminate = false;         ///< a terminate request cancels in-flight batches (else finishes them)
 };
@@ -43,7 +44,9 @@ class Server {
   /// it disconnects (its batches are cancelled), or the server shuts down. Thread-safe:
   /// one call per client, all sharing the pool. False when a write to `out_fd` failed (the
   /// client went away, or stdout is full): what came after it was not delivered.
-  bool serve(int in_fd, int out_fd);
+  /// `idle_timeout_s` > 0: a client that sends no request for that long while none of its
+  /// batches is queued or running gets an `idle_timeout` error and is closed.
+  bool serve(int in_fd, int out_fd, double idle_timeout_s = 0);
 
   /// Stops taking requests; `cancel` skips the jobs of in-flight batches not yet started.
   void shut_down(bool cancel);

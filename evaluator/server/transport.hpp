@@ -14,7 +14,8 @@ namespace eros::evaluator {
 bool serve_stdio(Server& server);
 
 /// Listens on 127.0.0.1:`port` (0: any free port) and serves every connection on its own
-/// thread, at most `max_clients` at once (more get an error line and are closed), until
+/// thread, at most `max_clients` at once (more get a `too_many_clients` line, delivered
+/// before the connection closes), closing clients idle for the server's idle_timeout_s, until
 /// the server shuts down; then waits for every connection to finish. `on_listening` gets
 /// the port actually bound. Throws std::runtime_error when it cannot listen.
 void serve_tcp(Server& server, int port, int max_clients, const std::function<void(int port)>& on_listening);

@@ -564,7 +564,8 @@ TEST_CASE("eros serve rejects bad options", "[e2e]") {
   for (const auto& [arguments, expected] : {std::pair{"serve --listen 70000", "port"},
                                             std::pair{"serve --on-term later", "--on-term"},
                                             std::pair{"serve --max-batch 0", "--max-batch"},
-                                            std::pair{"serve --sls maybe", "--sls"}}) {
+                                            std::pair{"serve --sls maybe", "--sls"},
+                                            std::pair{"serve --idle-timeout -1", "--idle-timeout"}}) {
     INFO(arguments);
     const Run r = run(arguments);
     CHECK(r.exit_code == 2);
