@@ -75,7 +75,7 @@ int bench_command(int argc, char** argv) {
   nlohmann::json header = {{"date_utc", evaluator::utc_now()},
                            {"cpu", cpu_model()},
                            {"hardware_threads", std::thread::hardware_concurrency()},
-                           {"bullet_precision", evaluator::bullet_precision()},
+                           {"bullet_precision", engine::bullet_precision()},
                            {"repeats", settings.repeats}};
   if (args.count("only-server")) {
     header["server_throughput"] = server;
@@ -97,7 +97,7 @@ int bench_command(int argc, char** argv) {
   print_json_line({{"date_utc", evaluator::utc_now()},
                    {"cpu", cpu_model()},
                    {"hardware_threads", std::thread::hardware_concurrency()},
-                   {"bullet_precision", evaluator::bullet_precision()},
+                   {"bullet_precision", engine::bullet_precision()},
                    {"solver_iterations", settings.solver_iterations},
                    {"repeats", r.repeats},
                    {"standing_step_cost", steps},

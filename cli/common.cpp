@@ -29,7 +29,8 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
 }
 
 void add_model_options(cxxopts::Options& options) {
-  options.add_options("Model")("urdf", "Robot description (URDF)",
+  // The default is the model installed with the binary (share/eros/eros.urdf beside or above it).
+  options.add_options("Model")("urdf", "Robot description (URDF; default: the one installed with eros)",
                                cxxopts::value<std::string>()->default_value(robot_model::default_urdf_path()));
 }
 
@@ -77,7 +78,16 @@ int integer_option(const cxxopts::ParseResult& args, const std::string& name) {
 }
 
 robot_model::RobotModel load_model(const cxxopts::ParseResult& args) {
-  return robot_model::load_robot_model(string_option(args, "urdf"));
+  const std::string path = string_option(args, "urdf");
+  if (path.empty()) {
+    std::string looked;
+    for (const std::string& candidate : robot_model::bundled_urdf_candidates())
+      looked += (looked.empty() ? "" : ", ") + candidate;
+    throw robot_model::ModelError("no robot model found beside the binary (looked for " +
+                                  (looked.empty() ? std::string("the binary's own folder") : looked) +
+                                  "); install eros with its share/eros folder, or pass --urdf FILE");
+  }
+  return robot_model::load_robot_model(path);
 }
 
 engine::WorldSettings world_settings(const cxxopts::ParseResult& args, engine::WorldSettings world) {

@@ -4,8 +4,6 @@
 #include <iostream>
 #include <string>
 
-#include <LinearMath/btScalar.h>
-
 #include "cli/common.hpp"
 #include "generated/eros_version.hpp"
 
@@ -39,8 +37,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (verb == "--version" || verb == "version") {
-    std::cout << nlohmann::json{{"eros", EROS_VERSION}, {"commit", EROS_GIT_COMMIT}, {"bullet", btGetVersion()},
-                                {"bullet_precision", sizeof(btScalar) == 8 ? "double" : "float"}}
+    std::cout << nlohmann::json{{"eros", EROS_VERSION}, {"commit", EROS_GIT_COMMIT}, {"bullet", eros::engine::bullet_version()},
+                                {"bullet_precision", eros::engine::bullet_precision()}}
                      .dump()
               << '\n';
     return std::cout.flush() ? 0 : 1;

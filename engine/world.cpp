@@ -131,4 +131,8 @@ void World::append_ground_contacts(const btCollisionObject& body, std::vector<Gr
   }
 }
 
+int bullet_version() { return btGetVersion(); }
+
+std::string bullet_precision() { return sizeof(btScalar) == sizeof(double) ? "double" : "float"; }
+
 }  // namespace eros::engine

@@ -43,6 +43,11 @@ std::optional<WorldSettings::Solver> solver_from(const std::string& name);
 /// Returns an empty string when the settings are usable, else what is wrong with them.
 std::string validate(const WorldSettings& settings);
 
+/// The Bullet this build links (e.g. 324 for 3.24) and its scalar ("double" or "float"):
+/// written with results, since physics results differ between them.
+int bullet_version();
+std::string bullet_precision();
+
 /// One contact point between a body and the ground.
 struct GroundContact {
   btVector3 position_world;  ///< on the body's surface (m)

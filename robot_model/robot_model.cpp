@@ -241,6 +241,21 @@ int RobotModel::link_index(const std::string& link_name) const {
   throw ModelError("robot model '" + source_ + "': no link named '" + link_name + "'");
 }
 
-std::string default_urdf_path() { return EROS_DEFAULT_URDF; }
+std::vector<std::string> bundled_urdf_candidates() {
+  std::error_code error;
+  const std::filesystem::path binary = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return {};
+  const std::filesystem::path folder = binary.parent_path();
+  return {(folder / "share/eros/eros.urdf").string(),
+          (folder.parent_path() / "share/eros/eros.urdf").string()};
+}
+
+std::string default_urdf_path() {
+  for (const std::string& candidate : bundled_urdf_candidates()) {
+    std::error_code error;
+    if (std::filesystem::is_regular_file(candidate, error)) return candidate;
+  }
+  return {};
+}
 
 }  // namespace eros::robot_model

@@ -94,7 +94,12 @@ RobotModel load_robot_model(const std::string& path);
 /// Same for URDF text; `source` names it in messages.
 RobotModel parse_robot_model(const std::string& urdf_xml, const std::string& source);
 
-/// The EROS URDF shipped with the project (absolute path fixed at build time).
+/// Where the EROS URDF shipped with eros is looked for, relative to the running binary:
+/// `<its folder>/share/eros/eros.urdf` (a build tree) and `<its folder>/../share/eros/eros.urdf`
+/// (an install prefix: bin/eros beside share/eros). Nothing is fixed at build time, so a
+/// moved build tree or an installed copy finds its own model.
+std::vector<std::string> bundled_urdf_candidates();
+/// The first of those that exists; empty when none does.
 std::string default_urdf_path();
 
 }  // namespace eros::robot_model

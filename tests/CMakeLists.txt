@@ -56,6 +56,10 @@ endforeach()
 ]=])
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${CMAKE_CURRENT_BINARY_DIR}/eros_tests_labels.cmake")
 
+# The installed tree (cmake --install) finds its own model and walks as the build does.
+add_test(NAME install_check COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/install_check.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_check PROPERTIES LABELS e2e)
+
 # End to end through the scripts users run (Debian's Python, which has matplotlib).
 find_program(EROS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(EROS_PYTHON)

@@ -18,8 +18,11 @@
 
 namespace eros::test {
 
+/// The model of the source tree (the binary's own lookup is tested in cli_test).
+inline std::string urdf_path() { return EROS_SOURCE_DIR "/robot_model/eros.urdf"; }
+
 inline const robot_model::RobotModel& eros_model() {
-  static const robot_model::RobotModel model = robot_model::load_robot_model(robot_model::default_urdf_path());
+  static const robot_model::RobotModel model = robot_model::load_robot_model(urdf_path());
   return model;
 }
 

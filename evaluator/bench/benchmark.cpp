@@ -198,12 +198,5 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
   return result;
 }
 
-std::string bullet_precision() {
-#ifdef BT_USE_DOUBLE_PRECISION
-  return "double";
-#else
-  return "float";
-#endif
-}
 
 }  // namespace eros::evaluator

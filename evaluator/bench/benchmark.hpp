@@ -66,6 +66,5 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
                           const std::function<void(const std::string&)>& progress = {});
 
 /// "float" or "double": the Bullet build this binary links.
-std::string bullet_precision();
 
 }  // namespace eros::evaluator

@@ -37,10 +37,10 @@ struct Run {
   std::string out, err;
 };
 
-Run run(const std::string& arguments) {
+Run run(const std::string& arguments, const std::string& binary = EROS_BINARY) {
   const TempDir dir("eros_cli_test");
   const std::string err_path = dir.file("stderr");
-  const std::string command = std::string(EROS_BINARY) + " " + arguments + " 2>" + err_path;
+  const std::string command = binary + " " + arguments + " 2>" + err_path;
   Run r;
   FILE* pipe = popen(command.c_str(), "r");
   REQUIRE(pipe != nullptr);
@@ -188,6 +188,39 @@ TEST_CASE("eros model prints one JSON object with the model", "[e2e]") {
   }
   CHECK(j["sole_sensors"].size() == 8);
   CHECK(j["sole_sensors"][0]["paper_name"] == "Sp_1");
+}
+
+TEST_CASE("the model is found beside the binary, wherever it is copied or installed", "[e2e]") {
+  namespace fs = std::filesystem;
+  const TempDir dir("eros_relocated");
+  const std::string source_model = std::string(EROS_SOURCE_DIR) + "/robot_model/eros.urdf";
+  // An install prefix: bin/eros and share/eros/eros.urdf.
+  fs::create_directories(dir.file("prefix/bin"));
+  fs::create_directories(dir.file("prefix/share/eros"));
+  fs::copy_file(EROS_BINARY, dir.file("prefix/bin/eros"));
+  fs::copy_file(source_model, dir.file("prefix/share/eros/eros.urdf"));
+  const Run installed = run("model", dir.file("prefix/bin/eros"));
+  REQUIRE(installed.exit_code == 0);
+  CHECK(nlohmann::json::parse(installed.out)["joints"].size() == 18);
+
+  // The binary alone: a clear message saying where it looked, and --urdf still works.
+  fs::create_directories(dir.file("alone"));
+  fs::copy_file(EROS_BINARY, dir.file("alone/eros"));
+  const Run alone = run("model", dir.file("alone/eros"));
+  CHECK(alone.exit_code == 2);
+  CHECK(alone.out.empty());
+  CHECK_THAT(alone.err, Catch::Contains("no robot model found") && Catch::Contains("--urdf FILE") &&
+                            Catch::Contains(dir.file("alone/share/eros/eros.urdf")));
+  CHECK(run("model --help", dir.file("alone/eros")).exit_code == 0);
+  const Run told = run("model --urdf " + source_model, dir.file("alone/eros"));
+  CHECK(told.exit_code == 0);
+  auto without_path = [](const std::string& out) {  // the model's own path is the one difference
+    auto j = nlohmann::json::parse(out);
+    j.erase("urdf");
+    return j;
+  };
+  CHECK(without_path(told.out) == without_path(installed.out));
+  CHECK(nlohmann::json::parse(installed.out)["urdf"] == dir.file("prefix/share/eros/eros.urdf"));
 }
 
 TEST_CASE("eros stand prints the standing report", "[e2e]") {

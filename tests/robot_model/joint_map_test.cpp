@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "robot_model/robot_model.hpp"
+#include "tests/test_support.hpp"
 
 using namespace eros::robot_model;
 
@@ -25,7 +26,7 @@ TEST_CASE("Table 1 joint numbers against docs/paper.md §2, joint by joint") {
       {"right_hip_roll", 5},       {"left_hip_roll", 6},        {"right_ankle_pitch", 7}, {"left_ankle_pitch", 8},
       {"right_ankle_roll", 9},     {"left_ankle_roll", 10},     {"right_shoulder_roll", 11},
       {"right_shoulder_pitch", 12}, {"left_shoulder_pitch", 13}, {"left_shoulder_roll", 14}};
-  const RobotModel model = load_robot_model(default_urdf_path());
+  const RobotModel model = load_robot_model(eros::test::urdf_path());
   for (const auto& [name, n] : expected) {
     INFO(name);
     const Joint& j = model.joints()[model.joint_index(name)];
@@ -39,7 +40,7 @@ TEST_CASE("Table 1 joint numbers against docs/paper.md §2, joint by joint") {
 }
 
 TEST_CASE("every EROS joint has a paper name and every paper joint is in the URDF") {
-  const RobotModel model = load_robot_model(default_urdf_path());
+  const RobotModel model = load_robot_model(eros::test::urdf_path());
   for (const Joint& j : model.joints()) CHECK_FALSE(j.paper_name.empty());
   for (const PaperJoint& p : paper_joints()) CHECK_NOTHROW(model.joint_index(p.name));
 }

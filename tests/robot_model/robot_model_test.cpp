@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include <catch2/catch.hpp>
+#include "tests/test_support.hpp"
 
 using eros::robot_model::load_robot_model;
 using eros::robot_model::ModelError;
@@ -14,7 +15,7 @@ using eros::robot_model::Shape;
 namespace {
 
 const RobotModel& eros_model() {
-  static const RobotModel model = load_robot_model(eros::robot_model::default_urdf_path());
+  static const RobotModel model = load_robot_model(eros::test::urdf_path());
   return model;
 }
 

@@ -1,6 +1,7 @@
 #include "evaluator/bench/benchmark.hpp"
 
 #include <catch2/catch.hpp>
+#include "tests/test_support.hpp"
 
 using namespace eros;
 
@@ -15,7 +16,7 @@ TEST_CASE("stat_of gives median and range") {
 
 TEST_CASE("the benchmark measures every servo mode and step, and the robot stands through it") {
   // Structure and sanity only: speed is reported by `eros bench`, never asserted in a test.
-  const auto model = robot_model::load_robot_model(robot_model::default_urdf_path());
+  const auto model = robot_model::load_robot_model(eros::test::urdf_path());
   evaluator::BenchSettings settings;
   settings.repeats = 2;
   settings.timed_seconds = 0.1;
