@@ -77,6 +77,10 @@ if(EROS_PYTHON)
   set_tests_properties(sweep_small PROPERTIES LABELS "e2e;slow")
   add_test(NAME eroslib_check
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/eroslib_check.py $<TARGET_FILE:eros>)
+  # A real full disk (a small tmpfs in a private mount namespace); skipped where none can be made.
+  add_test(NAME full_disk_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/full_disk_check.py
+                                        $<TARGET_FILE:eros>)
+  set_tests_properties(full_disk_check PROPERTIES LABELS e2e SKIP_RETURN_CODE 77)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
   set_tests_properties(eroslib_check scripts_check PROPERTIES LABELS "e2e;slow")
 endif()

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -40,25 +41,24 @@ EventWriter::EventWriter(const std::string& path, std::uint64_t keep_bytes, std:
     lock_fd_ = -1;
     throw std::runtime_error("another process is writing the events file '" + path + "' (it holds the file's lock)");
   }
-  std::error_code error;
   if (keep_bytes == 0) {
+    std::error_code error;
     if (!remove_first.empty() && std::filesystem::exists(remove_first, error)) {
       std::filesystem::remove(remove_first, error);
       if (error) throw std::runtime_error("cannot remove the old checkpoint '" + remove_first + "': " + error.message());
     }
-    std::ofstream create(path, std::ios::trunc);
-    if (!create) throw std::runtime_error("cannot write the events file '" + path + "'");
   } else {
-    const auto size = std::filesystem::file_size(path, error);
-    if (error) throw std::runtime_error("cannot read the events file '" + path + "': " + error.message());
-    if (size < keep_bytes)
+    struct stat status {};
+    if (::fstat(lock_fd_, &status) != 0)
+      throw std::runtime_error("cannot read the events file '" + path + "': " + std::strerror(errno));
+    if (static_cast<std::uint64_t>(status.st_size) < keep_bytes)
       throw std::runtime_error("the events file '" + path + "' is shorter than its checkpoint says (" +
-                               std::to_string(size) + " < " + std::to_string(keep_bytes) + " bytes)");
-    std::filesystem::resize_file(path, keep_bytes, error);  // drop lines written after the checkpoint
-    if (error) throw std::runtime_error("cannot truncate the events file '" + path + "': " + error.message());
+                               std::to_string(status.st_size) + " < " + std::to_string(keep_bytes) + " bytes)");
   }
-  out_.open(path, std::ios::app | std::ios::binary);
-  if (!out_) throw std::runtime_error("cannot append to the events file '" + path + "'");
+  // A new file starts empty; a resumed one drops the lines written after its checkpoint.
+  if (::ftruncate(lock_fd_, static_cast<off_t>(keep_bytes)) != 0 ||
+      ::lseek(lock_fd_, static_cast<off_t>(keep_bytes), SEEK_SET) < 0)
+    throw std::runtime_error("cannot truncate the events file '" + path + "': " + std::strerror(errno));
   bytes_ = keep_bytes;
   hash_ = keep_bytes == 0 ? kFnvOffset : kept_hash;
 }
@@ -69,7 +69,6 @@ EventWriter::~EventWriter() {
 
 EventWriter::EventWriter(EventWriter&& other) noexcept
     : path_(std::move(other.path_)),
-      out_(std::move(other.out_)),
       bytes_(other.bytes_),
       hash_(other.hash_),
       lock_fd_(other.lock_fd_) {
@@ -79,10 +78,32 @@ EventWriter::EventWriter(EventWriter&& other) noexcept
 void EventWriter::write(nlohmann::json event) {
   event["schema"] = kEventSchema;
   const std::string line = event.dump() + "\n";
-  out_ << line << std::flush;
-  if (!out_) throw std::runtime_error("write to the events file '" + path_ + "' failed");
+  std::size_t written = 0;
+  while (written < line.size()) {
+    const ssize_t n = ::write(lock_fd_, line.data() + written, line.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      // A full disk, say: cut the file back to its last complete event, so no partial line
+      // stays behind, and say how to go on.
+      const std::string why = n < 0 ? std::strerror(errno) : "nothing was written";
+      const bool cut = ::ftruncate(lock_fd_, static_cast<off_t>(bytes_)) == 0 &&
+                       ::lseek(lock_fd_, static_cast<off_t>(bytes_), SEEK_SET) >= 0;
+      throw std::runtime_error("write to the events file '" + path_ + "' failed (" + why + "); " +
+                               (cut ? "the file ends at its last complete event" : "its last line may be cut") +
+                               ", and --resume continues from the last checkpoint once the cause is fixed");
+    }
+    written += static_cast<std::size_t>(n);
+  }
   bytes_ += line.size();
   hash_ = fnv1a(line, hash_);
+}
+
+void EventWriter::cut_to(std::uint64_t bytes, std::uint64_t hash) {
+  if (::ftruncate(lock_fd_, static_cast<off_t>(bytes)) != 0 || ::lseek(lock_fd_, static_cast<off_t>(bytes), SEEK_SET) < 0)
+    throw std::runtime_error("cannot cut the events file '" + path_ + "' back to " + std::to_string(bytes) +
+                             " bytes: " + std::strerror(errno));
+  bytes_ = bytes;
+  hash_ = hash;
 }
 
 std::string utc_now() {

@@ -3,7 +3,6 @@
 // with "event" and "schema", flushed as written.
 
 #include <cstdint>
-#include <fstream>
 #include <string>
 #include <string_view>
 
@@ -40,8 +39,12 @@ class EventWriter {
   EventWriter(const EventWriter&) = delete;
   EventWriter& operator=(const EventWriter&) = delete;
   EventWriter(EventWriter&& other) noexcept;
-  /// Writes one event line (adds "schema") and flushes it.
+  /// Writes one event line (adds "schema") straight to the file. A failed write (a full
+  /// disk) cuts the file back to its last complete line and throws std::runtime_error.
   void write(nlohmann::json event);
+  /// Cuts the file back to its first `bytes` (an earlier bytes(), whose fingerprint was
+  /// `hash`), so that what follows is written after them. Throws std::runtime_error.
+  void cut_to(std::uint64_t bytes, std::uint64_t hash);
   /// Bytes in the file after the last write, and their fingerprint.
   std::uint64_t bytes() const { return bytes_; }
   std::uint64_t hash() const { return hash_; }
@@ -49,7 +52,6 @@ class EventWriter {
 
  private:
   std::string path_;
-  std::ofstream out_;
   std::uint64_t bytes_ = 0;
   std::uint64_t hash_ = kFnvOffset;
   int lock_fd_ = -1;

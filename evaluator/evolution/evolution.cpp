@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -85,6 +86,8 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
       problem_(settings_.episode.genes),
       // A new file: the old checkpoint goes first, so no resume can pair it with the new events.
       events_(events_path, keep_bytes, kept_hash, keep_bytes == 0 ? checkpoint_path(events_path) : std::string()),
+      checkpointed_bytes_(keep_bytes),
+      checkpointed_hash_(kept_hash),
       start_s_(now_s()) {}
 
 Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
@@ -105,6 +108,8 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
                    {"started_utc", utc_now()},
                    {"settings", to_json(settings_)}});
   }
+  checkpointed_bytes_ = events_.bytes();
+  checkpointed_hash_ = events_.hash();
 }
 
 namespace {
@@ -244,7 +249,7 @@ Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool
 
 double Evolution::elapsed_s() const { return now_s() - start_s_; }
 
-void Evolution::save_checkpoint() const {
+void Evolution::save_checkpoint() {
   nlohmann::json runs = nlohmann::json::array(), details = nlohmann::json::array();
   for (const auto& r : runs_) runs.push_back(r.to_json());
   for (const auto& d : details_) {
@@ -262,15 +267,30 @@ void Evolution::save_checkpoint() const {
   // Temp file + rename: a reader (or a resume after SIGKILL) sees the old or the new one, whole.
   const std::string path = checkpoint_path(events_.path());
   const std::string temp = path + ".tmp";
+  std::error_code error;
+  std::string why;
   {
     std::ofstream out(temp, std::ios::trunc);
     out << checkpoint.dump() << '\n';
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write the checkpoint '" + temp + "'");
+    out.close();
+    if (!out) why = std::strerror(errno);
   }
-  std::error_code error;
-  std::filesystem::rename(temp, path, error);
-  if (error) throw std::runtime_error("cannot replace the checkpoint '" + path + "': " + error.message());
+  if (why.empty()) {
+    std::filesystem::rename(temp, path, error);
+    if (error) why = error.message();
+  }
+  if (why.empty()) {
+    checkpointed_bytes_ = events_.bytes();
+    checkpointed_hash_ = events_.hash();
+    return;
+  }
+  // A full disk, say. The previous checkpoint stays as it was, and the events it does not
+  // cover go, so that --resume finds the two agreeing.
+  std::filesystem::remove(temp, error);
+  events_.cut_to(checkpointed_bytes_, checkpointed_hash_);
+  throw std::runtime_error("cannot write the checkpoint '" + path + "' (" + why + "); the events file now ends where " +
+                           "the last checkpoint (before the first one: the run events) ends, and --resume continues " +
+                           "from there once the cause is fixed");
 }
 
 void Evolution::evaluate_and_record(const std::vector<int>& run_ids,

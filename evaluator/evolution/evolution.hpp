@@ -86,7 +86,7 @@ class Evolution {
                            std::vector<std::vector<double>>& fitness);
   void write_generation(int run_id, int replaced);
   void write_done(int run_id, EvolutionStatus status);
-  void save_checkpoint() const;
+  void save_checkpoint();
   double elapsed_s() const;
 
   const robot_model::RobotModel& model_;
@@ -97,6 +97,9 @@ class Evolution {
   std::vector<ga::SteadyStateGa> runs_;
   /// Result fields of the current population members, per run, by individual id.
   std::vector<std::map<long long, nlohmann::json>> details_;
+  /// What the last checkpoint covers of the events file (at first: the run events, which
+  /// resume() starts again from): a checkpoint that cannot be written cuts the file back to it.
+  std::uint64_t checkpointed_bytes_ = 0, checkpointed_hash_ = kFnvOffset;
   long long evaluations_this_process_ = 0;
   bool restarted_ = false;
   double start_s_ = 0;
