@@ -54,6 +54,8 @@ int bench_command(int argc, char** argv) {
   // Bounded: the server benchmark keeps every request and result of a batch in memory.
   if (server_evaluations < 0 || server_evaluations > 10000)
     throw UsageError("--server-evaluations must be in [0, 10000], got " + std::to_string(server_evaluations));
+  if (server_evaluations == 0 && args.count("only-server"))
+    throw UsageError("--only-server needs --server-evaluations of at least 1");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
   const bool terminal = isatty(STDERR_FILENO);

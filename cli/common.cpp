@@ -62,7 +62,9 @@ double number_option(const cxxopts::ParseResult& args, const std::string& name) 
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+  // Decimal only: strtod would also take hexadecimal ("0x10" is 16) and "infinity".
+  const bool decimal = text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if (text.empty() || !decimal || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
     throw UsageError("--" + name + ": '" + text + "' is not a finite number");
   return value;
 }

@@ -55,7 +55,8 @@ int serve_command(int argc, char** argv) {
   if (max_queued < 1 || max_queued > 100000) throw UsageError("--max-queued-batches must be in [1, 100000]");
   settings.max_queued_batches = static_cast<std::size_t>(max_queued);
   settings.write_stall_timeout_s = number_option(args, "write-timeout");
-  if (!(settings.write_stall_timeout_s > 0)) throw UsageError("--write-timeout must be positive");
+  if (!(settings.write_stall_timeout_s > 0 && settings.write_stall_timeout_s <= 1e7))
+    throw UsageError("--write-timeout must be in (0, 1e7] seconds");
   settings.idle_timeout_s = number_option(args, "idle-timeout");
   if (!(settings.idle_timeout_s >= 0 && settings.idle_timeout_s <= 1e7))
     throw UsageError("--idle-timeout must be in [0, 1e7] seconds");

@@ -18,8 +18,9 @@ std::optional<WorldSettings::Solver> solver_from(const std::string& name) {
 
 std::string validate(const WorldSettings& s) {
   std::ostringstream why;
-  if (!(std::isfinite(s.time_step_s) && s.time_step_s > 0 && s.time_step_s <= 0.05))
-    why << "time_step_s must be in (0, 0.05] s, got " << s.time_step_s;
+  // Below 10 µs an hour of simulation would be billions of steps: nobody means that.
+  if (!(std::isfinite(s.time_step_s) && s.time_step_s >= 1e-5 && s.time_step_s <= 0.05))
+    why << "time_step_s must be in [1e-05, 0.05] s, got " << s.time_step_s;
   else if (s.solver_iterations < 1 || s.solver_iterations > 1000)
     why << "solver_iterations must be in [1, 1000], got " << s.solver_iterations;
   else if (!(std::isfinite(s.solver_tolerance_ns) && s.solver_tolerance_ns >= 0 && s.solver_tolerance_ns <= 1))

@@ -116,11 +116,12 @@ PoolScaling measure_pool(const robot_model::RobotModel& model, const BenchSettin
 
 std::string validate(const BenchSettings& s) {
   if (s.repeats < 1 || s.repeats > 1000) return "repeats must be in [1, 1000], got " + std::to_string(s.repeats);
-  if (!(s.timed_seconds > 0 && s.timed_seconds <= 600)) return "timed_seconds must be in (0, 600]";
+  // Below 0.01 s a repeat times no step, and below 0.1 s the walk has not started.
+  if (!(s.timed_seconds >= 0.01 && s.timed_seconds <= 600)) return "timed_seconds must be in [0.01, 600]";
   if (!(s.settle_seconds >= 0 && s.settle_seconds <= 60)) return "settle_seconds must be in [0, 60]";
   if (s.builds_per_repeat < 1 || s.builds_per_repeat > 100000) return "builds_per_repeat must be in [1, 100000]";
   if (s.time_steps_s.empty()) return "time_steps_s must not be empty";
-  if (!(s.episode_seconds > 0 && s.episode_seconds <= 600)) return "episode_seconds must be in (0, 600]";
+  if (!(s.episode_seconds >= 0.1 && s.episode_seconds <= 600)) return "episode_seconds must be in [0.1, 600]";
   if (s.pool_evaluations < 1 || s.pool_evaluations > 10000) return "pool_evaluations must be in [1, 10000]";
   for (double dt : s.time_steps_s) {
     engine::WorldSettings w;

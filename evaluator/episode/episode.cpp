@@ -24,7 +24,7 @@ robot_model::Placement initial_placement(const EpisodeModel& model) {
 
 std::string validate(const EpisodeSettings& s) {
   if (!(std::isfinite(s.seconds) && s.seconds > 0 && s.seconds <= 3600))
-    return "seconds must be in (0, 3600], got " + std::to_string(s.seconds);
+    return "seconds must be in (0, 3600], got " + nlohmann::json(s.seconds).dump();
   if (std::string why = engine::validate(s.world); !why.empty()) return why;
   if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
   if (s.world.solver == engine::WorldSettings::Solver::joint_space && s.servos.mode != robot_model::ServoSettings::Mode::servo)

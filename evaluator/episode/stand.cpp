@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "robot_model/posture.hpp"
 
 namespace eros::evaluator {
@@ -26,8 +28,11 @@ robot_model::Placement standing(const robot_model::RobotModel& model) {
 
 std::string validate(const StandSettings& s) {
   if (!(std::isfinite(s.seconds) && s.seconds > 0 && s.seconds <= 3600))
-    return "seconds must be in (0, 3600], got " + std::to_string(s.seconds);
+    return "seconds must be in (0, 3600], got " + nlohmann::json(s.seconds).dump();
   if (std::string why = engine::validate(s.world); !why.empty()) return why;
+  if (s.seconds < s.world.time_step_s)
+    return "seconds must be at least one physics step (" + nlohmann::json(s.world.time_step_s).dump() + " s), got " +
+           nlohmann::json(s.seconds).dump();
   if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
   if (s.world.solver == engine::WorldSettings::Solver::joint_space && s.servos.mode != robot_model::ServoSettings::Mode::servo)
     return "the joint_space solver needs servos.mode \"servo\" (its servos are PD laws in the mass matrix); with "

@@ -74,7 +74,7 @@ std::string validate(const ServerSettings& s) {
   if (s.limits.max_batch < 1 || s.limits.max_batch > 1000000) return "max_batch must be in [1, 1000000]";
   if (s.max_line_bytes < 64 || s.max_line_bytes > (std::size_t{1} << 30)) return "max_line_bytes must be in [64, 2^30]";
   if (s.max_queued_batches < 1 || s.max_queued_batches > 100000) return "max_queued_batches must be in [1, 100000]";
-  if (!(s.write_stall_timeout_s > 0)) return "write_stall_timeout_s must be positive";
+  if (!(s.write_stall_timeout_s > 0 && s.write_stall_timeout_s <= 1e7)) return "write_stall_timeout_s must be in (0, 1e7]";
   if (!(s.idle_timeout_s >= 0 && s.idle_timeout_s <= 1e7)) return "idle_timeout_s must be in [0, 1e7]";
   return validate(s.episode);
 }

@@ -363,6 +363,31 @@ TEST_CASE("eros evolve killed with SIGKILL resumes to the events of an unbroken 
   CHECK(events_without_timing(killed) == reference);
 }
 
+TEST_CASE("eros evolve killed in generation 0, before its first checkpoint, resumes to an unbroken run",
+          "[e2e][slow]") {
+  const TempDir dir("eros_evolve_test");
+  // Generation 0 is 16 walks of 3 s, about half a second on one thread: the kill lands in it.
+  const std::string config = dir.file("gen0.json");
+  std::ofstream(config) << R"({"seed": 9, "ga": {"population": 16, "generations": 2}, "episode": {"seconds": 3.0}})";
+  REQUIRE(run("evolve --threads 1 --config " + config + " --out " + dir.file("unbroken.jsonl")).exit_code == 0);
+  const std::string killed = dir.file("killed.jsonl");
+  {
+    Child evolve({"evolve", "--threads", "1", "--config", config, "--out", killed}, "/dev/null", dir.file("killed.err"));
+    evolve.wait_for_lines(killed, 1, kDeadline);  // the run event: generation 0 is under way
+    evolve.signal(SIGKILL);
+    evolve.wait(kDeadline, "eros evolve to go after SIGKILL");
+  }
+  REQUIRE_FALSE(std::filesystem::exists(killed + ".checkpoint.json"));  // killed before any checkpoint
+  REQUIRE(read_file(killed).find("\"event\":\"generation\"") == std::string::npos);
+  const Run refused = run("evolve --threads 1 --config " + config + " --out " + killed);  // a new start is refused
+  CHECK(refused.exit_code != 0);
+  CHECK_THAT(refused.err, Catch::Contains("--resume") && Catch::Contains("--overwrite"));
+  const Run resumed = run("evolve --resume " + killed);
+  CHECK(resumed.exit_code == 0);
+  CHECK_THAT(resumed.err, Catch::Contains("started again"));
+  CHECK(events_without_timing(killed) == events_without_timing(dir.file("unbroken.jsonl")));
+}
+
 TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exits non-zero, and resumes",
           "[e2e][slow]") {
   const TempDir dir("eros_evolve_test");
@@ -489,6 +514,12 @@ TEST_CASE("bad arguments get a message and exit code 2", "[e2e]") {
       {"stand --seconds -1", "seconds"},
       {"stand --seconds nan", "seconds"},
       {"stand --physics-step 0", "time_step_s"},
+      {"stand --seconds 1e-300", "seconds must be at least one physics step"},
+      {"eval --physics-step 1e-300", "time_step_s must be in [1e-05, 0.05]"},  // crashed once
+      {"eval --seconds 0x10", "'0x10' is not a finite number"},
+      {"bench --episode-seconds 1e-300", "episode_seconds must be in [0.1, 600]"},
+      {"bench --only-server --server-evaluations 0", "--server-evaluations of at least 1"},
+      {"serve --write-timeout 1e30", "--write-timeout must be in (0, 1e7]"},
       {"stand --servo magic", "--servo"},
       {"stand --no-such-flag", "no-such-flag"},
       {"stand extra", "unexpected argument 'extra'"},
