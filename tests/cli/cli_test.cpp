@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -447,6 +448,60 @@ TEST_CASE("eros evolve rejects bad arguments", "[e2e]") {
     CHECK(r.exit_code != 0);
     CHECK_THAT(r.err, Catch::Contains(expected));
   }
+}
+
+TEST_CASE("eros evolve refuses bad settings before it touches an existing run: every byte stays", "[e2e]") {
+  namespace fs = std::filesystem;
+  const TempDir dir("eros_evolve_test");
+  const std::string events = dir.file("run.jsonl");
+  const std::string small = R"({"seed": 5, "ga": {"population": 4, "generations": 1}, "episode": {"seconds": 0.5}})";
+  std::ofstream(dir.file("small.json")) << small;
+  REQUIRE(run("evolve --threads 1 --config " + dir.file("small.json") + " --out " + events).exit_code == 0);
+  fs::create_symlink(events, dir.file("link.jsonl"));
+  auto snapshot = [&] {  // every file in the folder, by name, with its bytes
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::directory_iterator(dir.str()))
+      files[entry.path().filename().string()] = fs::is_symlink(entry) ? "-> " + fs::read_symlink(entry).string()
+                                                                      : read_file(entry.path().string());
+    return files;
+  };
+  const auto before = snapshot();
+  REQUIRE(before.count("run.jsonl.checkpoint.json") == 1);
+  const std::pair<const char*, const char*> configs[] = {
+      {R"({"ga": {"gene_min": -1}})", "gene_min"},
+      {R"({"episode": {"genes": {"min": -1, "max": 3}}})", "h_min"},
+      {R"({"ga": {"population": 4294967298}})", "population"},
+      {R"({"runs": 4294967297})", "runs"},
+      {R"({"seed": "abc"})", "seed"},
+      {R"({"seed": "-1"})", "seed"},
+      {R"({"episode": {"seconds": 1e-300}})", "seconds"},
+      {R"({"episode": {"world": {"time_step_s": 0}}})", "time_step_s"},
+      {R"({"nope": 1})", "nope"},
+      {"[1, 2", "JSON"},
+  };
+  int n = 0;
+  for (const auto& [config, expected] : configs) {
+    const std::string path = dir.file("bad" + std::to_string(n++) + ".json");
+    std::ofstream(path) << config;
+    for (const std::string& out : {events, dir.file("link.jsonl")}) {
+      for (const std::string& overwrite : {" --overwrite", ""}) {
+        const std::string arguments = "evolve --config " + path + " --out " + out + overwrite;
+        INFO(arguments);
+        const Run r = run(arguments);
+        CHECK(r.exit_code == 2);
+        CHECK_THAT(r.err, Catch::Contains(expected));
+      }
+    }
+    fs::remove(path);
+  }
+  CHECK(snapshot() == before);
+  // Good settings without --overwrite, through either name: refused, nothing changed.
+  for (const std::string& out : {events, dir.file("link.jsonl")}) {
+    const Run r = run("evolve --config " + dir.file("small.json") + " --out " + out);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--resume") && Catch::Contains("--overwrite"));
+  }
+  CHECK(snapshot() == before);
 }
 
 TEST_CASE("eros bench prints medians and ranges", "[e2e]") {
