@@ -484,7 +484,7 @@ TEST_CASE("eros evolve refuses bad settings before it touches an existing run: e
     const std::string path = dir.file("bad" + std::to_string(n++) + ".json");
     std::ofstream(path) << config;
     for (const std::string& out : {events, dir.file("link.jsonl")}) {
-      for (const std::string& overwrite : {" --overwrite", ""}) {
+      for (const char* overwrite : {" --overwrite", ""}) {
         const std::string arguments = "evolve --config " + path + " --out " + out + overwrite;
         INFO(arguments);
         const Run r = run(arguments);
