@@ -58,6 +58,7 @@ eros_room(evaluator/episode engine robot_model robot_model/cpg rnn ga)
 eros_room(evaluator/pool evaluator/episode)
 eros_room(evaluator/evolution evaluator/pool evaluator/episode ga generated)
 eros_room(evaluator/server evaluator/pool evaluator/episode)
+eros_room(evaluator/mpi_pool evaluator/pool evaluator/episode robot_model)
 eros_room(evaluator/bench evaluator/server evaluator/pool evaluator/episode robot_model engine)
 
 # The build's version and git commit (`eros --version`, the run event), refreshed at every

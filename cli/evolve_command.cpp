@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/backend.hpp"
 #include "cli/common.hpp"
 #include "evaluator/evolution/evolution.hpp"
 
@@ -37,7 +38,6 @@ int evolve_command(int argc, char** argv) {
       ("population", "Population size (paper: 16)", cxxopts::value<std::string>())
       ("offspring", "Offspring per generation, evaluated in parallel (paper: 1)", cxxopts::value<std::string>())
       ("runs", "Independent runs sharing the pool", cxxopts::value<std::string>())
-      ("threads", "Worker threads (default: all hardware threads)", cxxopts::value<std::string>()->default_value("0"))
       ("sls", "Stability learning system during evolution: on or off (default off: the paper's first stage)",
        cxxopts::value<std::string>())
       ("config", "Settings file (JSON: seed, runs, ga {...}, episode {...}); flags override it",
@@ -46,12 +46,13 @@ int evolve_command(int argc, char** argv) {
        cxxopts::value<std::string>()->default_value("evolution.jsonl"))
       ("resume", "Continue the evolution of this events file from its checkpoint", cxxopts::value<std::string>())
       ("overwrite", "Replace an existing events file (without it, an existing --out is refused)");
+  add_backend_options(options);
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
 
-  const int threads = integer_option(args, "threads");
-  if (threads < 0 || threads > 1024) throw UsageError("--threads must be in [0, 1024] (0: all hardware threads)");
+  Backend backend(args);  // with --backend mpi, a worker rank evaluates until rank 0 is done
+  if (backend.worker_exit()) return *backend.worker_exit();
   const bool resuming = args.count("resume") > 0;
   if (resuming)
     for (const char* flag : {"out", "overwrite"})
@@ -89,7 +90,7 @@ int evolve_command(int argc, char** argv) {
     if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   }
   const robot_model::RobotModel model = load_model(args);
-  evaluator::EvaluationPool pool(model, threads);
+  evaluator::EvaluationPool& pool = backend.pool(model);
 
   const std::string out = resuming ? string_option(args, "resume") : string_option(args, "out");
   if (!resuming && std::filesystem::exists(out) && !args.count("overwrite"))

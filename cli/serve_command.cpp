@@ -4,6 +4,7 @@
 #include <csignal>
 #include <iostream>
 
+#include "cli/backend.hpp"
 #include "cli/common.hpp"
 #include "evaluator/server/transport.hpp"
 
@@ -23,7 +24,6 @@ int serve_command(int argc, char** argv) {
   options.add_options()
       ("listen", "Listen on 127.0.0.1:PORT instead of stdin/stdout (0: any free port; the first stdout line names it)",
        cxxopts::value<std::string>())
-      ("threads", "Worker threads (default: all hardware threads)", cxxopts::value<std::string>()->default_value("0"))
       ("max-batch", "Most genomes in one evaluate request", cxxopts::value<std::string>()->default_value("1024"))
       ("max-line-bytes", "Longest request line", cxxopts::value<std::string>()->default_value("1048576"))
       ("max-clients", "Most TCP clients at once", cxxopts::value<std::string>()->default_value("16"))
@@ -39,12 +39,14 @@ int serve_command(int argc, char** argv) {
        cxxopts::value<std::string>())
       ("settings", "Episode settings for every request (JSON object, inline or @FILE; see docs/controller.md)",
        cxxopts::value<std::string>());
+  add_backend_options(options);
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
+  Backend backend(args);  // with --backend mpi, a worker rank evaluates until rank 0 is done
+  if (backend.worker_exit()) return *backend.worker_exit();
 
   evaluator::ServerSettings settings;
-  settings.threads = integer_option(args, "threads");
   const int max_batch = integer_option(args, "max-batch");
   const int max_line = integer_option(args, "max-line-bytes");
   const int max_clients = integer_option(args, "max-clients");
@@ -78,7 +80,7 @@ int serve_command(int argc, char** argv) {
   std::signal(SIGTERM, request_terminate);
   std::signal(SIGINT, request_terminate);
   std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
-  evaluator::Server server(model, settings, &terminate_requested);
+  evaluator::Server server(model, settings, backend.pool(model), &terminate_requested);
   if (port < 0) {
     if (!evaluator::serve_stdio(server))
       throw std::runtime_error("writing standard output failed: the answers after that were lost");

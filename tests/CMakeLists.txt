@@ -25,9 +25,11 @@ add_executable(eros_tests
   evaluator/server/server_test.cpp
   evaluator/server/transport_test.cpp
   evaluator/bench/benchmark_test.cpp
+  evaluator/mpi_pool/wire_test.cpp
+  evaluator/mpi_pool/remote_workers_test.cpp
   cli/cli_test.cpp)
 target_include_directories(eros_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(eros_tests PRIVATE eros_episode eros_pool eros_evolution eros_server eros_bench Catch2::Catch2WithMain
+target_link_libraries(eros_tests PRIVATE eros_episode eros_pool eros_evolution eros_server eros_bench eros_mpi_pool Catch2::Catch2WithMain
                                          nlohmann_json::nlohmann_json)
 target_compile_definitions(eros_tests PRIVATE
   EROS_BINARY="$<TARGET_FILE:eros>"

@@ -15,9 +15,10 @@ struct Batch {
   std::atomic<bool> abandoned{false};  ///< the caller's callback threw: skip the rest
 };
 
-EvaluationPool::EvaluationPool(const robot_model::RobotModel& model, int threads) : model_(model) {
+EvaluationPool::EvaluationPool(const robot_model::RobotModel& model, int threads, Executor executor)
+    : model_(model), executor_(std::move(executor)) {
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (int t = 0; t < threads; ++t) workers_.emplace_back([this] { work(); });
+  for (int t = 0; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
 EvaluationPool::~EvaluationPool() {
@@ -51,7 +52,7 @@ EvaluationOutcome EvaluationPool::evaluate_one(const robot_model::RobotModel& mo
   return out;
 }
 
-void EvaluationPool::work() {
+void EvaluationPool::work(int slot) {
   for (;;) {
     Task task;
     {
@@ -67,7 +68,7 @@ void EvaluationPool::work() {
       outcome.result.valid = false;
       outcome.result.reason = "cancelled";
     } else {
-      outcome = evaluate_one(model_, *task.job);
+      outcome = executor_ ? executor_(slot, *task.job) : evaluate_one(model_, *task.job);
       ++evaluations_done_;
     }
     // Notify under the lock: once remaining reaches 0 the caller may return and destroy the batch.

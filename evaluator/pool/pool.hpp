@@ -31,8 +31,12 @@ struct EvaluationOutcome {
 
 class EvaluationPool {
  public:
+  /// How a worker thread runs a job: by default evaluate_one on this machine; the pool on
+  /// MPI runs it on another rank instead (`slot`: the worker thread's number, in [0, threads)).
+  using Executor = std::function<EvaluationOutcome(int slot, const EvaluationJob& job)>;
+
   /// `threads` = 0 takes every hardware thread.
-  EvaluationPool(const robot_model::RobotModel& model, int threads = 0);
+  EvaluationPool(const robot_model::RobotModel& model, int threads = 0, Executor executor = {});
   ~EvaluationPool();
   EvaluationPool(const EvaluationPool&) = delete;
   EvaluationPool& operator=(const EvaluationPool&) = delete;
@@ -61,8 +65,9 @@ class EvaluationPool {
     struct Batch* batch;
     const std::atomic<bool>* cancel;
   };
-  void work();
+  void work(int slot);
   const robot_model::RobotModel& model_;
+  Executor executor_;
   mutable std::mutex mutex_;
   std::atomic<std::uint64_t> evaluations_done_{0};
   std::condition_variable wake_;

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <set>
 
@@ -36,6 +37,9 @@ class Server {
   /// Throws std::invalid_argument on bad settings. `terminate` (may be null) is polled: once
   /// it is true (set asynchronously, e.g. by a signal handler) the server shuts down.
   Server(const robot_model::RobotModel& model, const ServerSettings& settings,
+         const std::atomic<bool>* terminate = nullptr);
+  /// The same on a pool of the caller's (the pool on MPI, say; settings.threads is unused).
+  Server(const robot_model::RobotModel& model, const ServerSettings& settings, EvaluationPool& pool,
          const std::atomic<bool>* terminate = nullptr);
   Server(const Server&) = delete;
   Server& operator=(const Server&) = delete;
@@ -70,7 +74,8 @@ class Server {
   ServerSettings settings_;
   WalkingProblem problem_;
   const std::atomic<bool>* terminate_;
-  EvaluationPool pool_;
+  std::unique_ptr<EvaluationPool> own_pool_;  ///< when the server made its pool itself
+  EvaluationPool& pool_;
   const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   std::atomic<bool> shutting_down_{false};
   std::atomic<bool> terminate_applied_{false};
