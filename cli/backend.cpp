@@ -34,8 +34,7 @@ Backend::Backend(const cxxopts::ParseResult& args) {
   if (transport_->rank() == 0) return;
   // A worker: rank 0 alone reads settings and files and writes output; a signal is rank 0's
   // to handle (it finishes its generation on these workers), so the workers ignore it.
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);
+  for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, SIG_IGN);
   const robot_model::RobotModel model = load_model(args);
   worker_exit_ = evaluator::mpi::run_worker(model, *transport_, threads_, liveness_);
 }

@@ -106,8 +106,8 @@ int evolve_command(int argc, char** argv) {
   if (evolution.restarted())
     std::cerr << "eros evolve: '" << out << "' has no checkpoint and no finished generation (stopped in generation 0): "
               << "started again from its run events, with the same settings\n";
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
+  // SIGUSR1 too: mpirun forwards it to every rank, where SIGTERM would end the job.
+  for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, request_stop);
   const bool terminal = isatty(STDERR_FILENO);
   const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
     if (!terminal) return;

@@ -77,8 +77,8 @@ int serve_command(int argc, char** argv) {
   }
   const robot_model::RobotModel model = load_model(args);
 
-  std::signal(SIGTERM, request_terminate);
-  std::signal(SIGINT, request_terminate);
+  // SIGUSR1 too: mpirun forwards it to every rank, where SIGTERM would end the job.
+  for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, request_terminate);
   std::signal(SIGPIPE, SIG_IGN);  // a client that went away is a failed write, not a dead server
   evaluator::Server server(model, settings, backend.pool(model), &terminate_requested);
   if (port < 0) {

@@ -3,6 +3,9 @@
 per point, the cores used without oversubscribing them, resumable.
 
     /usr/bin/python3 scripts/sweep.py SPEC.json --out DIR [--eros build/eros] [--jobs N]
+    /usr/bin/python3 scripts/sweep.py SPEC.json --count                  # how many points
+    /usr/bin/python3 scripts/sweep.py SPEC.json --out DIR --point K      # point K only (a job-array task)
+    /usr/bin/python3 scripts/sweep.py SPEC.json --out DIR --summary-only # summarise what the points wrote
 
 SPEC.json (see scripts/examples/sweep_small.json):
     {"base": {...an `eros evolve --config` object: seed, runs, ga {...}, episode {...}},
@@ -15,7 +18,11 @@ the names of docs/evolution.md and docs/controller.md). The grid is the product 
 DIR gets points/NNN.config.json and points/NNN.jsonl (the events, docs/events.md) per point,
 summary.csv, summary.json and summary.png (best fitness per point, and the fitness curves).
 Run it again after a kill: finished points are skipped, unfinished ones resumed from their
-checkpoints. A DIR that holds a different sweep is refused.
+checkpoints. A DIR that holds a different sweep is refused. On a cluster, one job-array task
+per point (`--point K`, K from 0 to `--count` - 1) and then `--summary-only`
+(scripts/examples/slurm/sweep_array.sbatch, docs/scaling.md); each point's evolution can
+itself run on MPI with `--backend-prefix` (e.g. "srun" or "mpirun -n 4", adding
+`--backend mpi` to its eros evolve).
 """
 import argparse
 import csv
@@ -100,16 +107,18 @@ def finished(events, runs):
     return sum(1 for e in events if e.get("event") == "done" and e.get("status") == "finished") == runs
 
 
-def run_point(eros, events_path, config_path, runs, threads):
+def run_point(eros, events_path, config_path, runs, threads, prefix=()):
     events = read_events(events_path)
     if finished(events, runs):
         return "skipped"
     checkpoint = events_path + ".checkpoint.json"
+    backend = ["--backend", "mpi"] if prefix else []
     if os.path.exists(checkpoint):
-        command = [eros, "evolve", "--resume", events_path, "--threads", str(threads)]
+        command = [eros, "evolve", "--resume", events_path, "--threads", str(threads)] + backend
     else:
         command = [eros, "evolve", "--config", config_path, "--out", events_path, "--overwrite", "--threads",
-                   str(threads)]
+                   str(threads)] + backend
+    command = list(prefix) + command
     done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         return f"failed ({done.returncode}): {done.stderr.strip()}"
@@ -166,12 +175,28 @@ def plot(rows, curves, path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("spec", help="the sweep (JSON, see above)")
-    parser.add_argument("--out", required=True, help="output folder (resumable)")
+    parser.add_argument("--out", help="output folder (resumable)")
     eroslib.add_eros_argument(parser)
     parser.add_argument("--jobs", type=int, default=0, help="evolutions at once (default: cores / threads_per_point)")
+    parser.add_argument("--count", action="store_true", help="print the number of points and exit")
+    parser.add_argument("--point", type=int, help="run point K only (0-based), without the summary")
+    parser.add_argument("--summary-only", action="store_true", help="run nothing; summarise the points' events")
+    parser.add_argument("--backend-prefix", default="",
+                        help="launch each point's eros evolve under this command with --backend mpi "
+                             "(e.g. 'srun' or 'mpirun -n 4')")
     args = parser.parse_args()
-    eroslib.require_eros(args.eros, "sweep")
     spec = load_spec(args.spec)
+    if args.count:
+        print(len(points_of(spec)))
+        return 0
+    if not args.out:
+        fail("--out DIR is needed (except with --count)")
+    if args.point is not None and args.summary_only:
+        fail("--point runs one point, --summary-only runs none: choose one")
+    if args.point is not None and not 0 <= args.point < len(points_of(spec)):
+        fail(f"--point {args.point}: the sweep has points 0 to {len(points_of(spec)) - 1}")
+    if not args.summary_only:
+        eroslib.require_eros(args.eros, "sweep")
     threads = spec.get("threads_per_point", 1)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // threads)
     points_dir = os.path.join(args.out, "points")
@@ -179,6 +204,8 @@ def main():
 
     tasks = []
     for index, params in enumerate(points_of(spec)):
+        if args.point is not None and index != args.point:
+            continue  # another task's point: its config is that task's to write
         config = copy.deepcopy(spec.get("base", {}))
         for path, value in params.items():
             set_path(config, path, value)
@@ -188,21 +215,30 @@ def main():
             with open(config_path) as f:
                 if f.read() != text:
                     fail(f"{args.out} holds a different sweep (point {index:03d} differs); choose another --out")
-        else:
-            with open(config_path, "w") as f:
+        elif not args.summary_only:
+            temp = f"{config_path}.{os.getpid()}.tmp"  # whole or absent, also with tasks running side by side
+            with open(temp, "w") as f:
                 f.write(text)
+            os.replace(temp, config_path)
         tasks.append((index, params, config, config_path, os.path.join(points_dir, f"{index:03d}.jsonl")))
 
-    print(f"sweep: {len(tasks)} points, {jobs} at once, {threads} thread(s) each", file=sys.stderr)
+    prefix = args.backend_prefix.split()
 
     def work(task):
         index, params, config, config_path, events_path = task
-        outcome = run_point(args.eros, events_path, config_path, config.get("runs", 1), threads)
+        outcome = run_point(args.eros, events_path, config_path, config.get("runs", 1), threads, prefix)
         print(f"sweep: point {index:03d} ({label(params)}): {outcome}", file=sys.stderr, flush=True)
         return outcome
 
-    with ThreadPoolExecutor(jobs) as pool:
-        outcomes = list(pool.map(work, tasks))
+    if args.point is not None:
+        outcome = work(tasks[0])
+        return 1 if outcome.startswith("failed") else 0
+    if args.summary_only:
+        outcomes = ["finished" if finished(read_events(t[4]), t[2].get("runs", 1)) else "missing" for t in tasks]
+    else:
+        print(f"sweep: {len(tasks)} points, {jobs} at once, {threads} thread(s) each", file=sys.stderr)
+        with ThreadPoolExecutor(jobs) as pool:
+            outcomes = list(pool.map(work, tasks))
 
     rows, curves = [], []
     for (index, params, _, _, events_path), outcome in zip(tasks, outcomes):
@@ -224,7 +260,7 @@ def main():
                             [r["runs"], r["generations"], r["evaluations"], r["best_fitness"], r["best_distance_m"],
                              r["best_fell"], " ".join(f"{g:.4f}" for g in (r["best_genome"] or [])), r["outcome"]])
     plot(rows, curves, os.path.join(args.out, "summary.png"))
-    failed = [r for r in rows if r["outcome"].startswith("failed")]
+    failed = [r for r in rows if r["outcome"].startswith("failed") or r["outcome"] == "missing"]
     for r in failed:
         print(f"sweep: point {r['point']} {r['outcome']}", file=sys.stderr)
     print(f"sweep: summary in {os.path.join(args.out, 'summary.csv')}, .json and .png", file=sys.stderr)

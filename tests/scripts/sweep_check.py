@@ -80,4 +80,27 @@ with tempfile.TemporaryDirectory() as out:
     log = run(out)
     check("000" in log and ": resumed" in log, f"the killed point was not resumed:\n{log}")
     check(outcome_of(events) == unbroken, "the resumed point differs from the unbroken run")
+
+    # A job array's way: --count, one --point per task (here two at once), then --summary-only.
+    count = subprocess.run([sys.executable, sweep, spec, "--count"], capture_output=True, text=True)
+    check(count.returncode == 0 and count.stdout.strip() == str(expected), f"--count said {count.stdout!r}")
+    with tempfile.TemporaryDirectory() as array:
+        tasks = [subprocess.Popen([sys.executable, sweep, spec, "--out", array, "--eros", eros, "--point", str(k)],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                 for k in range(expected)]
+        for k, task in enumerate(tasks):
+            _, err = task.communicate()
+            check(task.returncode == 0 and f"point {k:03d}" in err, f"--point {k}: exit {task.returncode}: {err}")
+        check(not os.path.exists(os.path.join(array, "summary.csv")), "--point wrote a summary")
+        summary = subprocess.run([sys.executable, sweep, spec, "--out", array, "--summary-only"], capture_output=True,
+                                 text=True)
+        check(summary.returncode == 0, f"--summary-only: {summary.stderr}")
+        with open(os.path.join(array, "summary.csv")) as f:
+            array_rows = list(csv.DictReader(f))
+        keep = ("point", "best_fitness", "best_genome", "evaluations")
+        check([{k: r[k] for k in keep} for r in array_rows] == [{k: r[k] for k in keep} for r in rows],
+              "the job array's summary differs from the sweep's")
+        bad = subprocess.run([sys.executable, sweep, spec, "--out", array, "--point", str(expected)],
+                             capture_output=True, text=True)
+        check(bad.returncode != 0 and "has points 0 to" in bad.stderr, f"--point out of range: {bad.stderr}")
 print("sweep_check: ok")

@@ -1,0 +1,247 @@
+#!/usr/bin/python3
+"""The evaluation pool on Open MPI, end to end with mpirun (3 ranks: a driver, two workers):
+
+- the events of `mpirun -n 3 eros evolve --backend mpi` equal those of `eros evolve
+  --threads 2` apart from timing fields, for one offspring, eight offspring and three runs
+  (and with two ranks of two threads);
+- a worker or the driver killed with SIGKILL mid-run: the job exits non-zero, and
+  `mpirun ... --resume` ends with the events of the unbroken run;
+- a hung worker (SIGSTOP) ends the job within its --peer-timeout, with a message;
+- bad arguments end the job at once; a single process refuses --backend mpi;
+- `eros serve --backend mpi` answers as `eros serve` does, bit for bit, and exits 0 at the
+  end of its input and on SIGUSR1 to mpirun (which forwards it; SIGTERM it turns into
+  killing the job);
+- SIGUSR1 to mpirun stops an evolution cleanly (exit 130), and it resumes to the unbroken run.
+
+    /usr/bin/python3 tests/scripts/mpi_check.py build/eros
+
+Exits 77 (CTest: skipped) when this machine has no mpirun or the build has no MPI module.
+"""
+import argparse
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
+MPIRUN = ["mpirun", "--oversubscribe"]
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+           OMPI_MCA_rmaps_base_oversubscribe="1")
+REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12],'
+            '[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.2,1.3,1.4,1.5,1.6,1.7,1.8],[2,2,2,2,2,2,2]],"settings":{"seconds":1}}\n'
+            '{"type":"status","id":2}\n')
+
+
+def fail(message):
+    print(f"mpi_check: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def events(path):
+    out = []
+    with open(path) as f:
+        for line in f:
+            event = json.loads(line)
+            for field in TIMING:
+                event.pop(field, None)
+            out.append(event)
+    return out
+
+
+def run(command, **kw):
+    return subprocess.run(command, env=ENV, capture_output=True, text=True, timeout=300, **kw)
+
+
+def mpi(n, eros, *args):
+    return MPIRUN + ["-n", str(n), eros] + list(args)
+
+
+def ranks_of(mpirun_pid):
+    """pid of each rank, from the children of mpirun."""
+    pids = {}
+    for child in subprocess.run(["pgrep", "-P", str(mpirun_pid)], capture_output=True, text=True).stdout.split():
+        try:
+            with open(f"/proc/{child}/environ", "rb") as f:
+                for item in f.read().split(b"\0"):
+                    if item.startswith(b"OMPI_COMM_WORLD_RANK="):
+                        pids[int(item.split(b"=")[1])] = int(child)
+        except OSError:
+            pass
+    return pids
+
+
+def wait_for(condition, seconds, what):
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            fail(f"timed out after {seconds} s waiting for {what}")
+        time.sleep(0.02)
+
+
+def lines(path):
+    try:
+        with open(path) as f:
+            return sum(1 for _ in f)
+    except OSError:
+        return 0
+
+
+def check_identity(eros, work, config):
+    for label, extra, n, threads in (("one offspring", ["--offspring", "1"], 3, []),
+                                     ("eight offspring", ["--offspring", "8"], 3, []),
+                                     ("three runs", ["--runs", "3"], 3, []),
+                                     ("three runs, 2 ranks of 2 threads", ["--runs", "3"], 2, ["--threads", "2"])):
+        common = ["evolve", "--seed", "4", "--generations", "4", "--population", "8", "--config", config] + extra
+        reference = os.path.join(work, "threads.jsonl")
+        done = run([eros] + common + ["--threads", "2", "--out", reference, "--overwrite"])
+        if done.returncode != 0:
+            fail(f"{label}: eros evolve --threads 2 exited {done.returncode}: {done.stderr}")
+        out = os.path.join(work, "mpi.jsonl")
+        done = run(mpi(n, eros, *common, "--backend", "mpi", *threads, "--out", out, "--overwrite"))
+        if done.returncode != 0:
+            fail(f"{label}: mpirun exited {done.returncode}: {done.stderr}")
+        if events(out) != events(reference):
+            fail(f"{label}: the events on MPI differ from the thread pool's")
+        print(f"mpi_check: {label}: {len(events(out))} events identical to --threads 2")
+
+
+def check_kill(eros, work, config, victim, reference):
+    """Kills rank `victim` (SIGKILL) mid-run, then resumes under mpirun."""
+    out = os.path.join(work, f"killed{victim}.jsonl")
+    common = ["evolve", "--seed", "6", "--generations", "150", "--population", "8", "--config", config]
+    job = subprocess.Popen(mpi(3, eros, *common, "--backend", "mpi", "--out", out), env=ENV,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: lines(out) >= 40 and os.path.exists(out + ".checkpoint.json"), 120, "40 events")
+    pids = ranks_of(job.pid)
+    if victim not in pids:
+        job.kill()
+        fail(f"no rank {victim} among mpirun's children {pids}")
+    os.kill(pids[victim], signal.SIGKILL)
+    _, err = job.communicate(timeout=120)
+    if job.returncode == 0:
+        fail(f"rank {victim} killed: mpirun exited 0")
+    if f"rank {victim}" not in err:
+        fail(f"rank {victim} killed: the message does not name it: {err}")
+    if events(out) == events(reference):
+        fail(f"rank {victim} killed: the run had finished before the kill; nothing was tested")
+    resumed = run(mpi(3, eros, "evolve", "--backend", "mpi", "--resume", out))
+    if resumed.returncode != 0:
+        fail(f"rank {victim} killed: the resume exited {resumed.returncode}: {resumed.stderr}")
+    if events(out) != events(reference):
+        fail(f"rank {victim} killed: the resumed events differ from the unbroken run's")
+    print(f"mpi_check: rank {victim} killed (mpirun exit {job.returncode}); resumed to the unbroken run")
+
+
+def check_usr1(eros, work, config, reference):
+    out = os.path.join(work, "usr1.jsonl")
+    common = ["evolve", "--seed", "6", "--generations", "150", "--population", "8", "--config", config]
+    job = subprocess.Popen(mpi(3, eros, *common, "--backend", "mpi", "--out", out), env=ENV,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: lines(out) >= 40, 120, "40 events")
+    job.send_signal(signal.SIGUSR1)
+    _, err = job.communicate(timeout=120)
+    if job.returncode != 130 or "interrupted" not in err:
+        fail(f"SIGUSR1: mpirun exited {job.returncode}, expected 130 with 'interrupted': {err}")
+    if events(out)[-1].get("status") != "interrupted":
+        fail("SIGUSR1: the events do not end with an interrupted done event")
+    resumed = run(mpi(3, eros, "evolve", "--backend", "mpi", "--resume", out))
+    if resumed.returncode != 0 or events(out) != events(reference):
+        fail(f"SIGUSR1: the resume exited {resumed.returncode} or differs from the unbroken run: {resumed.stderr}")
+    print("mpi_check: SIGUSR1 to mpirun stopped the evolution cleanly (exit 130); resumed to the unbroken run")
+
+
+def check_hung_worker(eros, work, config):
+    out = os.path.join(work, "hung.jsonl")
+    common = ["evolve", "--seed", "6", "--generations", "150", "--population", "8", "--config", config]
+    job = subprocess.Popen(mpi(3, eros, *common, "--backend", "mpi", "--peer-timeout", "3", "--out", out), env=ENV,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    wait_for(lambda: lines(out) >= 20, 120, "20 events")
+    os.kill(ranks_of(job.pid)[1], signal.SIGSTOP)
+    stopped = time.monotonic()
+    _, err = job.communicate(timeout=120)
+    took = time.monotonic() - stopped
+    if job.returncode == 0 or "silent for" not in err:
+        fail(f"hung worker: mpirun exited {job.returncode} after {took:.1f} s; stderr: {err}")
+    if took > 20:
+        fail(f"hung worker: the job took {took:.1f} s to end with --peer-timeout 3")
+    print(f"mpi_check: a hung worker ended the job after {took:.1f} s (--peer-timeout 3), exit {job.returncode}")
+
+
+def check_refusals(eros, work):
+    start = time.monotonic()
+    bad = run(mpi(3, eros, "evolve", "--backend", "mpi", "--population", "1", "--out", os.path.join(work, "bad.jsonl")))
+    took = time.monotonic() - start
+    if bad.returncode == 0 or "population" not in bad.stderr or took > 20:
+        fail(f"bad arguments under mpirun: exit {bad.returncode} after {took:.1f} s: {bad.stderr}")
+    alone = run([eros, "evolve", "--backend", "mpi", "--out", os.path.join(work, "alone.jsonl")])
+    if alone.returncode == 0 or "at least 2 ranks" not in alone.stderr:
+        fail(f"--backend mpi without mpirun: exit {alone.returncode}: {alone.stderr}")
+    print(f"mpi_check: bad arguments end the job in {took:.1f} s; a single process is refused")
+
+
+def results(text):
+    out = [json.loads(line) for line in text.splitlines()]
+    found = sorted((e for e in out if e["type"] == "result"), key=lambda e: e["index"])
+    for e in found:
+        e.pop("wall_ms")
+    return found
+
+
+def check_serve(eros):
+    threads = run([eros, "serve", "--threads", "2"], input=REQUESTS)
+    over_mpi = run(mpi(3, eros, "serve", "--backend", "mpi"), input=REQUESTS)
+    if threads.returncode != 0 or over_mpi.returncode != 0:
+        fail(f"serve: exit {threads.returncode} (threads), {over_mpi.returncode} (mpi): {over_mpi.stderr}")
+    if len(results(over_mpi.stdout)) != 4 or results(over_mpi.stdout) != results(threads.stdout):
+        fail("serve: the results on MPI differ from the thread pool's")
+    job = subprocess.Popen(mpi(3, eros, "serve", "--backend", "mpi", "--listen", "0"), env=ENV, stdin=subprocess.PIPE,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    listening = json.loads(job.stdout.readline())
+    if listening.get("type") != "listening":
+        fail(f"serve --listen: first line {listening}")
+    # mpirun forwards SIGUSR1 to every rank (SIGTERM it turns into killing the job):
+    # rank 0 shuts down as on SIGTERM, and stops its workers.
+    job.send_signal(signal.SIGUSR1)
+    try:
+        job.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        job.kill()
+        fail("serve --listen on MPI did not end within 30 s of SIGUSR1")
+    if job.returncode != 0:
+        fail(f"serve --listen on MPI exited {job.returncode} on SIGUSR1")
+    print("mpi_check: serve on MPI answers bit for bit as on threads, and exits 0 at its input's end and on SIGUSR1")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("eros", help="the eros binary")
+    args = ap.parse_args()
+    eros = os.path.abspath(args.eros)
+    module = os.path.join(os.path.dirname(eros), "lib", "eros", "liberos_mpi.so")
+    if shutil.which("mpirun") is None or not os.path.exists(module):
+        print("mpi_check: skipped: no mpirun, or this build has no MPI module")
+        sys.exit(77)
+    with tempfile.TemporaryDirectory(prefix="eros_mpi_") as work:
+        config = os.path.join(work, "config.json")
+        with open(config, "w") as f:
+            json.dump({"episode": {"seconds": 2.0}}, f)
+        check_identity(eros, work, config)
+        reference = os.path.join(work, "unbroken.jsonl")
+        done = run([eros, "evolve", "--threads", "2", "--seed", "6", "--generations", "150", "--population", "8",
+                    "--config", config, "--out", reference])
+        if done.returncode != 0:
+            fail(f"the unbroken run exited {done.returncode}: {done.stderr}")
+        check_kill(eros, work, config, 1, reference)
+        check_kill(eros, work, config, 0, reference)
+        check_usr1(eros, work, config, reference)
+        check_hung_worker(eros, work, config)
+        check_refusals(eros, work)
+        check_serve(eros)
+
+
+if __name__ == "__main__":
+    main()
