@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Every script in scripts/, scripts/examples/ and tests/scripts/ is executable, starts
+"""Every script in scripts/, scripts/examples/ (and its slurm/) and tests/scripts/ is executable, starts
 with the project's shebang (#!/usr/bin/python3 or #!/usr/bin/env bash) and answers
 --help with its usage (exit 0, nothing built or run), from any working directory.
 scripts/eroslib.py is a module (no shebang, not executable); scripts/lib.sh is sourced.
@@ -15,8 +15,9 @@ import sys
 import tempfile
 
 ROOT = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..")
-FOLDERS = ["scripts", os.path.join("scripts", "examples"), os.path.join("tests", "scripts")]
-SHEBANG = {".py": "#!/usr/bin/python3", ".sh": "#!/usr/bin/env bash"}
+FOLDERS = ["scripts", os.path.join("scripts", "examples"), os.path.join("scripts", "examples", "slurm"),
+           os.path.join("tests", "scripts")]
+SHEBANG = {".py": "#!/usr/bin/python3", ".sh": "#!/usr/bin/env bash", ".sbatch": "#!/usr/bin/env bash"}
 MODULES = {os.path.join("scripts", "eroslib.py")}
 SOURCED = {os.path.join("scripts", "lib.sh")}
 
