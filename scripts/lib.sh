@@ -4,7 +4,8 @@
 
 EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-dev nlohmann-json3-dev
-               catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib openmpi-bin libopenmpi-dev)
+               catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib openmpi-bin libopenmpi-dev
+               slurm-wlm munge)
 
 # Installs the Debian packages that are missing (apt-get; sudo when not root): the
 # arguments, or EROS_PACKAGES without any.

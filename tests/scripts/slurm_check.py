@@ -10,6 +10,12 @@ Slurm would run it, with mpirun for srun and the variables Slurm sets.
 - submit_sweep.sh: with a stand-in `sbatch` on PATH, it submits an array of 0..count-1
   and a summary job that depends on it.
 
+Then, where Slurm (slurm-wlm, munge) is installed and this runs as root, the same on a real
+single-node Slurm that the test starts in a temporary folder (its own munged, slurmctld and
+slurmd on free ports; about 30 s): evolve.sbatch submitted with sbatch and srun --mpi=pmix,
+USR1 to its batch shell, the job requeues itself and resumes to the unbroken run; the sweep
+through submit_sweep.sh, the summary job after the array.
+
     /usr/bin/python3 tests/scripts/slurm_check.py build/eros
 
 Exits 77 (CTest: skipped) without mpirun or the MPI module.
@@ -19,6 +25,7 @@ import json
 import os
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -124,6 +131,141 @@ def check_sweep(eros, work):
     print(f"slurm_check: submit_sweep.sh submitted an array 0-{count - 1} and a summary after it")
 
 
+SLURM_CONF = """ClusterName=erostest
+SlurmctldHost=localhost
+SlurmctldPort={ctld_port}
+SlurmdPort={slurmd_port}
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+AuthInfo=socket={dir}/munge.socket
+CredType=cred/munge
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+MpiDefault=none
+ReturnToService=2
+SlurmctldPidFile={dir}/slurmctld.pid
+SlurmdPidFile={dir}/slurmd.pid
+SlurmdSpoolDir={dir}/spool
+StateSaveLocation={dir}/state
+SlurmctldLogFile={dir}/slurmctld.log
+SlurmdLogFile={dir}/slurmd.log
+JobCompType=jobcomp/none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+NodeName=localhost CPUs={cpus} State=UNKNOWN
+PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES
+"""
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_until(condition, seconds, what):
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            fail(f"real Slurm: timed out after {seconds} s waiting for {what}")
+        time.sleep(0.2)
+
+
+class Cluster:
+    """A single-node Slurm of its own: munged, slurmctld, slurmd, all under `folder`."""
+
+    def __init__(self, folder):
+        self.folder, self.daemons = folder, []
+        os.makedirs(os.path.join(folder, "spool"))
+        os.makedirs(os.path.join(folder, "state"))
+        key = os.path.join(folder, "munge.key")
+        subprocess.run(["mungekey", "--create", f"--keyfile={key}"], check=True, capture_output=True)
+        os.chmod(key, 0o400)
+        conf = os.path.join(folder, "slurm.conf")
+        with open(conf, "w") as f:
+            f.write(SLURM_CONF.format(dir=folder, cpus=os.cpu_count() or 1, ctld_port=free_port(),
+                                      slurmd_port=free_port()))
+        self.env = dict(ENV, SLURM_CONF=conf)
+        self.start(["munged", "--foreground", "--force", f"--socket={folder}/munge.socket", f"--key-file={key}",
+                    f"--pid-file={folder}/munged.pid", f"--log-file={folder}/munged.log",
+                    f"--seed-file={folder}/munged.seed"])
+        wait_until(lambda: os.path.exists(f"{folder}/munge.socket"), 30, "munged")
+        self.start(["slurmctld", "-D", "-f", conf])
+        self.start(["slurmd", "-D", "-f", conf])
+        wait_until(lambda: self.run(["sinfo", "-h", "-o", "%T"]).stdout.strip() == "idle", 60, "an idle node")
+
+    def start(self, command):
+        log = open(os.path.join(self.folder, os.path.basename(command[0]) + ".out"), "w")
+        self.daemons.append(subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, env=self.env))
+
+    def run(self, command, env=None, **kw):
+        return subprocess.run(command, capture_output=True, text=True, env=env or self.env, timeout=120, **kw)
+
+    def state(self, job):
+        return self.run(["squeue", "-h", "-j", str(job), "-o", "%T"]).stdout.strip()
+
+    def stop(self):
+        self.run(["scancel", "--user=root"])
+        for daemon in reversed(self.daemons):
+            daemon.terminate()
+            try:
+                daemon.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                daemon.kill()
+
+
+def check_real_slurm(eros, work):
+    missing = [tool for tool in ("sbatch", "slurmctld", "slurmd", "munged", "mungekey") if shutil.which(tool) is None]
+    if missing or os.geteuid() != 0:
+        print(f"slurm_check: no real Slurm here ({'missing ' + ', '.join(missing) if missing else 'not root'}); "
+              "the scripts were checked as Slurm runs them, above")
+        return
+    folder = os.path.join(work, "cluster")
+    cluster = Cluster(folder)
+    try:
+        config = os.path.join(work, "config.json")  # written by check_evolve
+        reference = os.path.join(work, "unbroken.jsonl")
+        out = os.path.join(work, "slurm", "evolution.jsonl")
+        env = dict(cluster.env, EROS=eros, OUT=out, CONFIG=config, EROS_LAUNCH="srun --mpi=pmix --overcommit")
+        log = os.path.join(work, "slurm.log")
+        job = cluster.run(["sbatch", "--parsable", "--ntasks=3", "--overcommit", f"--output={log}",
+                           os.path.join(SLURM, "evolve.sbatch")], cwd=ROOT, env=env)
+        if job.returncode != 0:
+            fail(f"real Slurm: sbatch evolve.sbatch: {job.stderr}")
+        job_id = job.stdout.strip().split(";")[0]
+        wait_until(lambda: lines(out) >= 40, 120, "40 events from the Slurm job")
+        cluster.run(["scancel", "--signal=USR1", "--batch", job_id])  # as --signal=B:USR1@300 does
+        wait_until(lambda: "Restarts=1" in cluster.run(["scontrol", "show", "job", job_id]).stdout, 120, "a requeue")
+        cluster.run(["scontrol", "update", f"jobid={job_id}", "StartTime=now"])  # no requeue delay
+        wait_until(lambda: cluster.state(job_id) == "", 300, "the requeued job to end")
+        text = open(log).read()
+        if "requeued" not in text or "--resume" not in text:
+            fail(f"real Slurm: the job did not requeue and resume: {text}")
+        if events(out) != events(reference):
+            fail(f"real Slurm: the requeued job's events differ from the unbroken run's: {text}")
+        print(f"slurm_check: real Slurm: evolve.sbatch (job {job_id}) stopped on USR1, requeued itself and resumed "
+              "to the unbroken run")
+
+        spec = os.path.join(ROOT, "scripts", "examples", "sweep_small.json")
+        sweep_out = os.path.join(work, "slurm_sweep")
+        submitted = cluster.run([os.path.join(SLURM, "submit_sweep.sh"), spec, sweep_out,
+                                 f"--output={work}/sweep-%A_%a.log"], cwd=ROOT, env=dict(cluster.env, EROS=eros))
+        if submitted.returncode != 0:
+            fail(f"real Slurm: submit_sweep.sh: {submitted.stderr}")
+        summary_job = submitted.stdout.split()[-1]
+        wait_until(lambda: os.path.exists(os.path.join(sweep_out, "summary.csv")) and cluster.state(summary_job) == "",
+                   300, "the sweep's summary job")
+        rows = open(os.path.join(sweep_out, "summary.csv")).read()
+        if "missing" in rows or "failed" in rows:
+            fail(f"real Slurm: the sweep's summary: {rows}")
+        print(f"slurm_check: real Slurm: submit_sweep.sh ran every point as an array task and summarised them")
+    finally:
+        cluster.stop()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("eros", help="the eros binary")
@@ -138,6 +280,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="eros_slurm_") as work:
         check_evolve(eros, work)
         check_sweep(eros, work)
+        check_real_slurm(eros, work)
 
 
 if __name__ == "__main__":
