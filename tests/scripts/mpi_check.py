@@ -29,8 +29,11 @@ import time
 
 TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
 MPIRUN = ["mpirun", "--oversubscribe"]
+# Under AddressSanitizer, no leak check: Open MPI does not free all it allocated by
+# MPI_Finalize (its components are unloaded, so not even a suppression can name them);
+# the pool's own code is leak-checked in process (tests/evaluator/mpi_pool/).
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1")
+           OMPI_MCA_rmaps_base_oversubscribe="1", ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0")
 REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12],'
             '[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.2,1.3,1.4,1.5,1.6,1.7,1.8],[2,2,2,2,2,2,2]],"settings":{"seconds":1}}\n'
             '{"type":"status","id":2}\n')
@@ -109,8 +112,9 @@ def check_identity(eros, work, config):
         print(f"mpi_check: {label}: {len(events(out))} events identical to --threads 2")
 
 
-def check_kill(eros, work, config, victim, reference):
-    """Kills rank `victim` (SIGKILL) mid-run, then resumes under mpirun."""
+def check_kill(eros, work, config, victim, reference, resume_on_threads=False):
+    """Kills rank `victim` (SIGKILL) mid-run, then resumes under mpirun (or on threads: a
+    checkpoint does not know where it was evaluated)."""
     out = os.path.join(work, f"killed{victim}.jsonl")
     common = ["evolve", "--seed", "6", "--generations", "150", "--population", "8", "--config", config]
     job = subprocess.Popen(mpi(3, eros, *common, "--backend", "mpi", "--out", out), env=ENV,
@@ -128,12 +132,29 @@ def check_kill(eros, work, config, victim, reference):
         fail(f"rank {victim} killed: the message does not name it: {err}")
     if events(out) == events(reference):
         fail(f"rank {victim} killed: the run had finished before the kill; nothing was tested")
-    resumed = run(mpi(3, eros, "evolve", "--backend", "mpi", "--resume", out))
+    resumed = run([eros, "evolve", "--threads", "2", "--resume", out] if resume_on_threads else
+                  mpi(3, eros, "evolve", "--backend", "mpi", "--resume", out))
     if resumed.returncode != 0:
         fail(f"rank {victim} killed: the resume exited {resumed.returncode}: {resumed.stderr}")
     if events(out) != events(reference):
         fail(f"rank {victim} killed: the resumed events differ from the unbroken run's")
-    print(f"mpi_check: rank {victim} killed (mpirun exit {job.returncode}); resumed to the unbroken run")
+    print(f"mpi_check: rank {victim} killed (mpirun exit {job.returncode}); resumed "
+          f"{'on threads' if resume_on_threads else 'under mpirun'} to the unbroken run")
+
+
+def check_cross_resume(eros, work, config, reference):
+    """A run begun on threads, killed, resumed under mpirun."""
+    out = os.path.join(work, "threads_then_mpi.jsonl")
+    job = subprocess.Popen([eros, "evolve", "--threads", "2", "--seed", "6", "--generations", "150", "--population",
+                            "8", "--config", config, "--out", out], env=ENV, stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL)
+    wait_for(lambda: lines(out) >= 40 and os.path.exists(out + ".checkpoint.json"), 120, "40 events")
+    job.kill()
+    job.wait()
+    resumed = run(mpi(3, eros, "evolve", "--backend", "mpi", "--resume", out))
+    if resumed.returncode != 0 or events(out) == [] or events(out) != events(reference):
+        fail(f"begun on threads, resumed under mpirun: exit {resumed.returncode}, or other events: {resumed.stderr}")
+    print("mpi_check: a run begun on threads, killed, resumed under mpirun to the unbroken run")
 
 
 def check_usr1(eros, work, config, reference):
@@ -236,7 +257,8 @@ def main():
         if done.returncode != 0:
             fail(f"the unbroken run exited {done.returncode}: {done.stderr}")
         check_kill(eros, work, config, 1, reference)
-        check_kill(eros, work, config, 0, reference)
+        check_kill(eros, work, config, 0, reference, resume_on_threads=True)
+        check_cross_resume(eros, work, config, reference)
         check_usr1(eros, work, config, reference)
         check_hung_worker(eros, work, config)
         check_refusals(eros, work)
