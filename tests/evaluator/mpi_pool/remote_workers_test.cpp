@@ -19,6 +19,7 @@ TEST_CASE("pool on MPI: each outcome is the one the thread pool gives, whatever 
   settings.seconds = 0.5;
   std::vector<EvaluationJob> jobs;
   for (int i = 0; i < 12; ++i) jobs.push_back({{1.2 + 0.05 * i, 1.23, 1.901, 1.676, 2.158, 1.39, 1.12}, &settings});
+  jobs.push_back({{1.5, 1.5, 1.5}, &settings});  // the episode throws: an invalid result, as on threads
   EvaluationPool threads(eros::test::eros_model(), 2);
   const auto expected = threads.evaluate(jobs);
 
@@ -40,6 +41,8 @@ TEST_CASE("pool on MPI: each outcome is the one the thread pool gives, whatever 
       CHECK(result_fields(got[i].result) == result_fields(expected[i].result));
       CHECK(got[i].result.fitness.total == expected[i].result.fitness.total);
     }
+    CHECK_FALSE(got.back().result.valid);
+    CHECK_THAT(got.back().result.reason, Catch::StartsWith("evaluation failed"));
     CHECK(order.size() == jobs.size());
     CHECK(pool.evaluations_done() == jobs.size());
   }  // stops the workers
