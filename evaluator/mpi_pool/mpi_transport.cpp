@@ -59,7 +59,7 @@ class MpiTransport final : public Transport {
         return m;
       }
       if (std::chrono::steady_clock::now() >= deadline) return std::nullopt;
-      std::this_thread::sleep_for(std::chrono::microseconds(100));  // poll, never spin a core
+      std::this_thread::sleep_for(std::chrono::microseconds(500));  // poll, never spin a core
     }
   }
 

@@ -1,5 +1,6 @@
 #include "evaluator/mpi_pool/remote_workers.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include "evaluator/mpi_pool/wire.hpp"
@@ -84,11 +85,17 @@ void RemoteWorkers::check_silence(Clock::time_point now) {
 }
 
 void RemoteWorkers::receive_loop() {
+  // Polls (MPI has no wait that does not spin a core), backing off while nothing comes: up
+  // to 0.4 ms with jobs out (an episode takes 10-100 ms), 10 ms when idle.
+  constexpr auto kFirst = std::chrono::microseconds(200);
+  auto interval = kFirst;
   auto last_beat = Clock::now();
   for (;;) {
+    bool idle;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (stopping_ && waiting_.empty()) return;
+      idle = waiting_.empty();
     }
     std::optional<Message> m;
     {
@@ -102,9 +109,12 @@ void RemoteWorkers::receive_loop() {
       if (!m) check_silence(now);
     }
     if (!m) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(interval);
+      interval = std::min<std::chrono::microseconds>(interval * 2, idle ? std::chrono::microseconds(10000)
+                                                                        : std::chrono::microseconds(400));
       continue;
     }
+    interval = kFirst;
     if (m->source >= 1 && m->source < transport_.size())
       last_heard_[static_cast<std::size_t>(m->source)] = Clock::now();
     if (m->tag != Tag::result) continue;

@@ -1,5 +1,6 @@
 #include "evaluator/mpi_pool/worker.hpp"
 
+#include <algorithm>
 #include <condition_variable>
 #include <deque>
 #include <iostream>
@@ -42,7 +43,7 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
   if (threads < 1) threads = 1;
   SettingsCache cache;  // touched by the main thread only
   std::mutex mutex;
-  std::condition_variable wake;
+  std::condition_variable wake, result_ready;
   std::deque<Work> inbox;
   std::deque<std::pair<std::uint64_t, EvaluationOutcome>> outbox;
   bool stopping = false;
@@ -61,6 +62,7 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
         EvaluationOutcome outcome = EvaluationPool::evaluate_one(model, work.job);  // as the thread pool does
         std::lock_guard<std::mutex> lock(mutex);
         outbox.emplace_back(work.id, std::move(outcome));
+        result_ready.notify_one();
       }
     });
   auto finish = [&](int code) {
@@ -75,12 +77,20 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
 
   transport.send(0, Tag::hello, encode_count(threads));
   auto last_heard = Clock::now(), last_beat = Clock::now();
+  // Polls rank 0 (MPI has no wait that does not spin a core): every 200 µs for 5 ms after a
+  // result went out (the next job is on its way), else backing off to 10 ms; a finished job
+  // wakes it at once.
+  constexpr auto kFirst = std::chrono::microseconds(200);
+  auto interval = kFirst;
+  auto last_sent = Clock::now();
   for (;;) {
     {
       std::lock_guard<std::mutex> lock(mutex);
       while (!outbox.empty()) {
         transport.send(0, Tag::result, encode_outcome(outbox.front().first, outbox.front().second));
         outbox.pop_front();
+        interval = kFirst;
+        last_sent = Clock::now();
       }
     }
     const auto now = Clock::now();
@@ -88,15 +98,20 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
       transport.send(0, Tag::heartbeat, {});
       last_beat = now;
     }
-    const std::optional<Message> m = transport.receive(1);
+    const std::optional<Message> m = transport.receive(0);
     if (!m) {
       if (std::chrono::duration<double>(Clock::now() - last_heard).count() > liveness.silence_s) {
         std::cerr << "eros: worker rank " << transport.rank() << ": rank 0 has been silent for " << liveness.silence_s
                   << " s; this worker stops\n";
         return finish(1);
       }
+      std::unique_lock<std::mutex> lock(mutex);
+      result_ready.wait_for(lock, interval, [&] { return !outbox.empty(); });
+      if (Clock::now() - last_sent > std::chrono::milliseconds(5))
+        interval = std::min<std::chrono::microseconds>(interval * 2, std::chrono::milliseconds(10));
       continue;
     }
+    interval = kFirst;
     last_heard = Clock::now();
     if (m->tag == Tag::stop) return finish(0);
     if (m->tag != Tag::job) continue;
