@@ -48,6 +48,11 @@ Backend::~Backend() {
     for (int r = 1; r < transport_->size(); ++r) transport_->send(r, evaluator::mpi::Tag::stop, {});
 }
 
+int Backend::evaluation_threads() const {
+  if (workers_) return workers_->worker_threads();
+  return pool_ ? pool_->threads() : 0;
+}
+
 evaluator::EvaluationPool& Backend::pool(const robot_model::RobotModel& model) {
   if (!pool_) {
     if (transport_) {

@@ -25,6 +25,8 @@ class Backend {
   bool mpi() const { return transport_ != nullptr; }
   /// The pool (made on first use, once the model is loaded).
   evaluator::EvaluationPool& pool(const robot_model::RobotModel& model);
+  /// Episodes that run at once: the pool's threads, or every worker rank's threads.
+  int evaluation_threads() const;
 
  private:
   int threads_ = 0;

@@ -109,6 +109,14 @@ int evolve_command(int argc, char** argv) {
   // SIGUSR1 too: mpirun forwards it to every rank, where SIGTERM would end the job.
   for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, request_stop);
   const bool terminal = isatty(STDERR_FILENO);
+  // A generation evaluates offspring × runs genomes and waits for them all: more slots than
+  // that stay idle (the paper's λ = 1 keeps one worker busy).
+  const long long per_generation = static_cast<long long>(evolution.settings().ga.offspring) * evolution.settings().runs;
+  if (backend.mpi() && backend.evaluation_threads() > per_generation)
+    std::cerr << "eros evolve: " << backend.evaluation_threads() << " worker threads, but a generation evaluates "
+              << per_generation << " genome(s) (--offspring " << evolution.settings().ga.offspring << " x --runs "
+              << evolution.settings().runs << "): " << backend.evaluation_threads() - per_generation
+              << " of them stay idle; raise --offspring or --runs to use them (docs/scaling.md)\n";
   const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
     if (!terminal) return;
     const double rate = p.evaluations / std::max(1e-9, p.elapsed_s);

@@ -36,7 +36,8 @@ RemoteWorkers::RemoteWorkers(Transport& transport, const LivenessSettings& liven
     last_heard_[static_cast<std::size_t>(m->source)] = Clock::now();
   }
   for (int r = 1; r < transport_.size(); ++r)
-    for (int t = 0; t < threads[static_cast<std::size_t>(r)]; ++t) slot_rank_.push_back(r);
+    for (int t = 0; t < threads[static_cast<std::size_t>(r)] * kJobsPerThread; ++t) slot_rank_.push_back(r);
+  workers_ = workers;
   receiver_ = std::thread([this] { receive_loop(); });
 }
 
@@ -86,7 +87,7 @@ void RemoteWorkers::check_silence(Clock::time_point now) {
 
 void RemoteWorkers::receive_loop() {
   // Polls (MPI has no wait that does not spin a core), backing off while nothing comes: up
-  // to 0.4 ms with jobs out (an episode takes 10-100 ms), 10 ms when idle.
+  // to 2 ms with jobs out (each worker thread has its next job already), 10 ms when idle.
   constexpr auto kFirst = std::chrono::microseconds(200);
   auto interval = kFirst;
   auto last_beat = Clock::now();
@@ -111,7 +112,7 @@ void RemoteWorkers::receive_loop() {
     if (!m) {
       std::this_thread::sleep_for(interval);
       interval = std::min<std::chrono::microseconds>(interval * 2, idle ? std::chrono::microseconds(10000)
-                                                                        : std::chrono::microseconds(400));
+                                                                        : std::chrono::microseconds(2000));
       continue;
     }
     interval = kFirst;

@@ -1,6 +1,6 @@
 #pragma once
-// Rank 0's side of the pool on MPI: the worker ranks as evaluation slots. Each slot is one
-// evaluation thread of one worker rank; an EvaluationPool with one thread per slot hands
+// Rank 0's side of the pool on MPI: the worker ranks as evaluation slots, kJobsPerThread per
+// evaluation thread of a worker rank; an EvaluationPool with one thread per slot hands
 // the jobs out dynamically (a slot that finishes takes the next job) and gets each outcome
 // back by its job id, so results never depend on which rank ran what or when it answered.
 
@@ -18,6 +18,10 @@
 
 namespace eros::evaluator::mpi {
 
+/// Jobs out at once per worker thread: while one runs, the next is already there, so the
+/// round trip of a result and the next job (about 2 ms) is hidden behind the episode.
+constexpr int kJobsPerThread = 2;
+
 struct LivenessSettings {
   double heartbeat_s = 2;  ///< how often each side says it is still there
   double silence_s = 60;   ///< a peer silent this long is lost: the job ends
@@ -34,6 +38,9 @@ class RemoteWorkers {
   RemoteWorkers& operator=(const RemoteWorkers&) = delete;
 
   int slots() const { return static_cast<int>(slot_rank_.size()); }
+  /// Evaluation threads over all worker ranks (slots / kJobsPerThread).
+  int worker_threads() const { return slots() / kJobsPerThread; }
+  int worker_ranks() const { return workers_; }
   /// The rank that slot `slot` belongs to.
   int rank_of(int slot) const { return slot_rank_.at(static_cast<std::size_t>(slot)); }
   /// Runs `job` on the slot's rank and waits for its outcome. Thread-safe (one call per slot).
@@ -50,6 +57,7 @@ class RemoteWorkers {
   Transport& transport_;
   LivenessSettings liveness_;
   std::vector<int> slot_rank_;
+  int workers_ = 0;
   std::mutex transport_mutex_;  ///< one thread at a time in the transport
   std::mutex mutex_;            ///< guards what follows
   std::condition_variable answered_;

@@ -77,9 +77,9 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
 
   transport.send(0, Tag::hello, encode_count(threads));
   auto last_heard = Clock::now(), last_beat = Clock::now();
-  // Polls rank 0 (MPI has no wait that does not spin a core): every 200 µs for 5 ms after a
-  // result went out (the next job is on its way), else backing off to 10 ms; a finished job
-  // wakes it at once.
+  // Polls rank 0 (MPI has no wait that does not spin a core; each probe runs MPI's progress
+  // engine): every 200 µs for 5 ms after a result went out (the job that replaces it is on
+  // its way), else backing off to 10 ms; a finished job wakes it at once.
   constexpr auto kFirst = std::chrono::microseconds(200);
   auto interval = kFirst;
   auto last_sent = Clock::now();

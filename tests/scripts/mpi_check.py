@@ -3,7 +3,7 @@
 
 - the events of `mpirun -n 3 eros evolve --backend mpi` equal those of `eros evolve
   --threads 2` apart from timing fields, for one offspring, eight offspring and three runs
-  (and with two ranks of two threads);
+  (and with two ranks of two threads); with one offspring it warns that a slot stays idle;
 - a worker or the driver killed with SIGKILL mid-run: the job exits non-zero, and
   `mpirun ... --resume` ends with the events of the unbroken run;
 - a hung worker (SIGSTOP) ends the job within its --peer-timeout, with a message;
@@ -109,6 +109,9 @@ def check_identity(eros, work, config):
             fail(f"{label}: mpirun exited {done.returncode}: {done.stderr}")
         if events(out) != events(reference):
             fail(f"{label}: the events on MPI differ from the thread pool's")
+        idle = "stay idle" in done.stderr  # two slots, and one genome per generation
+        if idle != (label == "one offspring"):
+            fail(f"{label}: the warning about idle slots is {'there' if idle else 'missing'}: {done.stderr}")
         print(f"mpi_check: {label}: {len(events(out))} events identical to --threads 2")
 
 

@@ -31,7 +31,8 @@ TEST_CASE("pool on MPI: each outcome is the one the thread pool gives, whatever 
   std::thread worker2([&] { exits[2] = mpi::run_worker(eros::test::eros_model(), ends[2], 2); });
   {
     mpi::RemoteWorkers workers(ends[0]);
-    CHECK(workers.slots() == 3);  // one thread on rank 1, two on rank 2
+    CHECK(workers.worker_threads() == 3);  // one thread on rank 1, two on rank 2
+    CHECK(workers.slots() == 3 * mpi::kJobsPerThread);
     EvaluationPool pool(eros::test::eros_model(), workers.slots(), workers.executor());
     std::vector<std::size_t> order;
     const auto got = pool.evaluate(jobs, [&](std::size_t i, const EvaluationOutcome&) { order.push_back(i); });
