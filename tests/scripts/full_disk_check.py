@@ -18,24 +18,18 @@ import subprocess
 import sys
 import tempfile
 
-TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
+import checklib
+
 CONFIG = {"seed": 5, "ga": {"population": 4, "generations": 6}, "episode": {"seconds": 2.0}}
 FREE_KIB = (4, 8, 12, 16, 20, 24, 28)
 DISK_KIB = 64
 
 
 def events(path):
-    with open(path) as f:
-        text = f.read()
-    if text and not text.endswith("\n"):
-        raise SystemExit(f"full_disk_check: {path} ends inside a line: {text[-80:]!r}")
-    out = []
-    for line in text.splitlines():
-        event = json.loads(line)
-        for field in TIMING:
-            event.pop(field, None)
-        out.append(event)
-    return out
+    try:
+        return checklib.events(path)
+    except ValueError as e:
+        fail(str(e))
 
 
 def fail(message):

@@ -27,13 +27,11 @@ import sys
 import tempfile
 import time
 
-TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
+import checklib
+from checklib import events, lines
+
 MPIRUN = ["mpirun", "--oversubscribe"]
-# Under AddressSanitizer, no leak check: Open MPI does not free all it allocated by
-# MPI_Finalize (its components are unloaded, so not even a suppression can name them);
-# the pool's own code is leak-checked in process (tests/evaluator/mpi_pool/).
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           OMPI_MCA_rmaps_base_oversubscribe="1", ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0")
+ENV = checklib.mpi_env()
 REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12],'
             '[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.2,1.3,1.4,1.5,1.6,1.7,1.8],[2,2,2,2,2,2,2]],"settings":{"seconds":1}}\n'
             '{"type":"status","id":2}\n')
@@ -42,17 +40,6 @@ REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,
 def fail(message):
     print(f"mpi_check: {message}", file=sys.stderr)
     sys.exit(1)
-
-
-def events(path):
-    out = []
-    with open(path) as f:
-        for line in f:
-            event = json.loads(line)
-            for field in TIMING:
-                event.pop(field, None)
-            out.append(event)
-    return out
 
 
 def run(command, **kw):
@@ -83,14 +70,6 @@ def wait_for(condition, seconds, what):
         if time.monotonic() > deadline:
             fail(f"timed out after {seconds} s waiting for {what}")
         time.sleep(0.02)
-
-
-def lines(path):
-    try:
-        with open(path) as f:
-            return sum(1 for _ in f)
-    except OSError:
-        return 0
 
 
 def check_identity(eros, work, config):

@@ -31,36 +31,17 @@ import sys
 import tempfile
 import time
 
+import checklib
+from checklib import events, lines
+
 ROOT = os.path.realpath(os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", ".."))
 SLURM = os.path.join(ROOT, "scripts", "examples", "slurm")
-TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
-# No leak check under AddressSanitizer: Open MPI's allocations outlive MPI_Finalize (mpi_check.py).
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
-           ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0")
+ENV = checklib.mpi_env()
 
 
 def fail(message):
     print(f"slurm_check: {message}", file=sys.stderr)
     sys.exit(1)
-
-
-def events(path):
-    out = []
-    with open(path) as f:
-        for line in f:
-            e = json.loads(line)
-            for field in TIMING:
-                e.pop(field, None)
-            out.append(e)
-    return out
-
-
-def lines(path):
-    try:
-        with open(path) as f:
-            return sum(1 for _ in f)
-    except OSError:
-        return 0
 
 
 def check_evolve(eros, work):
@@ -263,7 +244,7 @@ def check_real_slurm(eros, work):
         rows = open(os.path.join(sweep_out, "summary.csv")).read()
         if "missing" in rows or "failed" in rows:
             fail(f"real Slurm: the sweep's summary: {rows}")
-        print(f"slurm_check: real Slurm: submit_sweep.sh ran every point as an array task and summarised them")
+        print("slurm_check: real Slurm: submit_sweep.sh ran every point as an array task and summarised them")
     finally:
         cluster.stop()
 
