@@ -40,11 +40,12 @@ Backend::Backend(const cxxopts::ParseResult& args) {
 }
 
 Backend::~Backend() {
+  const bool had_workers = workers_ != nullptr;
   pool_.reset();     // its threads are done with the workers
   workers_.reset();  // tells the worker ranks to stop
   // Rank 0 stopped before it had a pool (bad settings, say): the workers need telling too,
   // or MPI_Finalize would wait for them until their peer timeout.
-  if (transport_ && transport_->rank() == 0 && !worker_exit_ && created_pool_ == false)
+  if (transport_ && transport_->rank() == 0 && !had_workers)
     for (int r = 1; r < transport_->size(); ++r) transport_->send(r, evaluator::mpi::Tag::stop, {});
 }
 
@@ -56,7 +57,6 @@ int Backend::evaluation_threads() const {
 evaluator::EvaluationPool& Backend::pool(const robot_model::RobotModel& model) {
   if (!pool_) {
     if (transport_) {
-      created_pool_ = true;
       workers_ = std::make_unique<evaluator::mpi::RemoteWorkers>(*transport_, liveness_);
       pool_ = std::make_unique<evaluator::EvaluationPool>(model, workers_->slots(), workers_->executor());
     } else {

@@ -32,7 +32,6 @@ class Backend {
   int threads_ = 0;
   evaluator::mpi::LivenessSettings liveness_;
   std::optional<int> worker_exit_;
-  bool created_pool_ = false;
   std::unique_ptr<evaluator::mpi::Transport> transport_;
   std::unique_ptr<evaluator::mpi::RemoteWorkers> workers_;
   std::unique_ptr<evaluator::EvaluationPool> pool_;

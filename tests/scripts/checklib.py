@@ -3,6 +3,7 @@ fields, the lines of a growing file, and the environment mpirun needs here. A mo
 script."""
 import json
 import os
+import time
 
 TIMING = ("wall_ms", "wall_s", "evaluations_per_s", "started_utc", "threads", "host_threads")
 
@@ -30,6 +31,15 @@ def lines(path):
             return sum(1 for _ in f)
     except OSError:
         return 0
+
+
+def wait_for(condition, seconds, what, fail, poll_s=0.02):
+    """Polls `condition` until it holds; after `seconds`, calls fail("timed out ...")."""
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            fail(f"timed out after {seconds} s waiting for {what}")
+        time.sleep(poll_s)
 
 
 def mpi_env():

@@ -65,11 +65,7 @@ def ranks_of(mpirun_pid):
 
 
 def wait_for(condition, seconds, what):
-    deadline = time.monotonic() + seconds
-    while not condition():
-        if time.monotonic() > deadline:
-            fail(f"timed out after {seconds} s waiting for {what}")
-        time.sleep(0.02)
+    checklib.wait_for(condition, seconds, what, fail)
 
 
 def check_identity(eros, work, config):

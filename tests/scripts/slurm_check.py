@@ -150,11 +150,7 @@ def free_port():
 
 
 def wait_until(condition, seconds, what):
-    deadline = time.monotonic() + seconds
-    while not condition():
-        if time.monotonic() > deadline:
-            fail(f"real Slurm: timed out after {seconds} s waiting for {what}")
-        time.sleep(0.2)
+    checklib.wait_for(condition, seconds, what, lambda why: fail(f"real Slurm: {why}"), poll_s=0.2)
 
 
 class Cluster:
