@@ -21,6 +21,7 @@ through submit_sweep.sh, the summary job after the array.
 Exits 77 (CTest: skipped) without mpirun or the MPI module.
 """
 import argparse
+import glob
 import json
 import os
 import shutil
@@ -109,7 +110,8 @@ def check_sweep(eros, work):
                           text=True)
     calls = open(record).read().splitlines()
     if done.returncode != 0 or len(calls) != 2 or f"--array=0-{count - 1}" not in calls[0] or \
-            "--dependency=afterany:1001" not in calls[1] or "--summary-only" not in calls[1]:
+            "--dependency=afterany:1001" not in calls[1] or "--summary-only" not in calls[1] or \
+            f"--output={out}/summary-%j.log" not in calls[1]:
         fail(f"submit_sweep.sh: exit {done.returncode}, sbatch calls {calls}: {done.stderr}")
     print(f"slurm_check: submit_sweep.sh submitted an array 0-{count - 1} and a summary after it")
 
@@ -128,6 +130,7 @@ TaskPlugin=task/none
 SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 MpiDefault=none
+MinJobAge=900
 ReturnToService=2
 SlurmctldPidFile={dir}/slurmctld.pid
 SlurmdPidFile={dir}/slurmd.pid
@@ -141,6 +144,10 @@ AccountingStorageType=accounting_storage/none
 NodeName=localhost CPUs={cpus} State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES
 """
+
+
+ENDED = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEMORY", "BOOT_FAIL", "DEADLINE",
+         "PREEMPTED"}
 
 
 def free_port():
@@ -183,8 +190,26 @@ class Cluster:
     def run(self, command, env=None, **kw):
         return subprocess.run(command, capture_output=True, text=True, env=env or self.env, timeout=120, **kw)
 
-    def state(self, job):
-        return self.run(["squeue", "-h", "-j", str(job), "-o", "%T"]).stdout.strip()
+    def job(self, job):
+        """`scontrol show job` as a dict, or None when the query fails (slurmctld busy on a loaded
+        machine: an empty answer is not "the job has ended")."""
+        shown = self.run(["scontrol", "-o", "show", "job", str(job)])
+        if shown.returncode != 0 or "JobState=" not in shown.stdout:
+            return None
+        return dict(field.split("=", 1) for field in shown.stdout.split() if "=" in field)
+
+    def start_now(self, job):
+        """Skips the requeue delay (Slurm holds a requeued job back for a while); the update is
+        refused while the job is still being requeued, so it is repeated until the job runs."""
+        shown = self.job(job) or {}
+        if shown.get("JobState") == "PENDING":
+            self.run(["scontrol", "update", f"jobid={job}", "StartTime=now"])
+        return shown.get("JobState") in {"RUNNING", "COMPLETING"} | ENDED
+
+    def ended(self, job, restarts=0):
+        """The job has run to an end state after `restarts` requeues."""
+        shown = self.job(job)
+        return shown is not None and shown.get("Restarts") == str(restarts) and shown["JobState"] in ENDED
 
     def stop(self):
         self.run(["scancel", "--user=root"])
@@ -217,14 +242,16 @@ def check_real_slurm(eros, work):
         job_id = job.stdout.strip().split(";")[0]
         wait_until(lambda: lines(out) >= 40, 120, "40 events from the Slurm job")
         cluster.run(["scancel", "--signal=USR1", "--batch", job_id])  # as --signal=B:USR1@300 does
-        wait_until(lambda: "Restarts=1" in cluster.run(["scontrol", "show", "job", job_id]).stdout, 120, "a requeue")
-        cluster.run(["scontrol", "update", f"jobid={job_id}", "StartTime=now"])  # no requeue delay
-        wait_until(lambda: cluster.state(job_id) == "", 300, "the requeued job to end")
+        wait_until(lambda: (cluster.job(job_id) or {}).get("Restarts") == "1", 120, "a requeue")
+        wait_until(lambda: cluster.start_now(job_id), 120, "the requeued job to start")
+        wait_until(lambda: cluster.ended(job_id, restarts=1), 300, "the requeued job to end")
         text = open(log).read()
-        if "requeued" not in text or "--resume" not in text:
+        resumed = [line for line in text.splitlines() if line.startswith("eros-evolve: ") and " --resume " in line]
+        if "requeued" not in text or len(resumed) != 1:
             fail(f"real Slurm: the job did not requeue and resume: {text}")
-        if events(out) != events(reference):
-            fail(f"real Slurm: the requeued job's events differ from the unbroken run's: {text}")
+        if cluster.job(job_id)["JobState"] != "COMPLETED" or events(out) != events(reference):
+            fail(f"real Slurm: the requeued job ({cluster.job(job_id)['JobState']}) did not end as the unbroken run: "
+                 f"{text}")
         print(f"slurm_check: real Slurm: evolve.sbatch (job {job_id}) stopped on USR1, requeued itself and resumed "
               "to the unbroken run")
 
@@ -235,11 +262,15 @@ def check_real_slurm(eros, work):
         if submitted.returncode != 0:
             fail(f"real Slurm: submit_sweep.sh: {submitted.stderr}")
         summary_job = submitted.stdout.split()[-1]
-        wait_until(lambda: os.path.exists(os.path.join(sweep_out, "summary.csv")) and cluster.state(summary_job) == "",
-                   300, "the sweep's summary job")
+        wait_until(lambda: cluster.ended(summary_job), 300, "the sweep's summary job")
+        if cluster.job(summary_job)["JobState"] != "COMPLETED":
+            fail(f"real Slurm: the summary job ended {cluster.job(summary_job)['JobState']}")
         rows = open(os.path.join(sweep_out, "summary.csv")).read()
         if "missing" in rows or "failed" in rows:
             fail(f"real Slurm: the sweep's summary: {rows}")
+        if not glob.glob(os.path.join(sweep_out, "summary-*.log")) or glob.glob(os.path.join(ROOT, "slurm-*.out")):
+            fail("real Slurm: the summary job's log is not in the sweep's folder (or a job wrote slurm-*.out into "
+                 "the project)")
         print("slurm_check: real Slurm: submit_sweep.sh ran every point as an array task and summarised them")
     finally:
         cluster.stop()
