@@ -105,7 +105,7 @@ int eval_command(int argc, char** argv) {
   }
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json out = evaluator::result_fields(r);
-  out["cpg"] = evaluator::cpg_fields(episode, genome);
+  out["cpg"] = evaluator::cpg_fields(evaluator::check_cpg(episode, genome));
   out["wall_ms"] = wall_ms;
   print_json_line(out);
   return 0;

@@ -101,8 +101,9 @@ def main():
         "short_episodes_s": 0.008,
         "short_threads2_evaluations_per_s": short_threads,
         "driver_jobs_per_s_by_workers": driver,
-        "job_message_bytes": 4 + 8 + 8 + 8 * genes + 8 + settings_bytes,
-        "result_message_bytes": 4 + 8 + 8 + 1 + 8 + 8 * genes + 6 * 8 + 3 * 8 + 1 + 9 + 1 + 8 + 8 + 4 * 8 + 1,
+        # As evaluator/mpi_pool/wire.cpp lays them out (an evolution's: no SLS, no CPG check).
+        "job_message_bytes": 4 + 8 + 8 + 8 * genes + 8 + settings_bytes + 1,
+        "result_message_bytes": 4 + 8 + 8 + 1 + 8 + 8 * genes + 6 * 8 + 3 * 8 + 1 + 9 + 1 + 8 + 8 + 4 * 8 + 1 + 1,
         "heartbeats_per_rank_per_s": 0.5,
     }, indent=1))
 

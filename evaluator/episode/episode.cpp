@@ -160,4 +160,9 @@ EpisodeResult run_episode(const robot_model::RobotModel& robot, const Genome& ge
   return run_episode(EpisodeModel(robot, settings), genome);
 }
 
+cpg::CpgOscillation check_cpg(const EpisodeModel& model, const Genome& genome) {
+  return cpg::analyse_cpg(model.network(), model.problem().synapse_weights(genome), 12.0,
+                          model.settings().world.time_step_s);
+}
+
 }  // namespace eros::evaluator

@@ -25,6 +25,7 @@
 #include "evaluator/episode/fitness.hpp"
 #include "evaluator/episode/problem.hpp"
 #include "evaluator/episode/stability_learning.hpp"
+#include "robot_model/cpg/cpg_analysis.hpp"
 #include "robot_model/cpg/walking_controller.hpp"
 #include "robot_model/robot.hpp"
 
@@ -157,5 +158,9 @@ using TraceSink = std::function<void(const EpisodeData&)>;
 EpisodeResult run_episode(const EpisodeModel& model, const Genome& genome, const TraceSink& trace = {});
 /// The same, building the model first (throws std::invalid_argument on bad settings).
 EpisodeResult run_episode(const robot_model::RobotModel& robot, const Genome& genome, const EpisodeSettings& settings);
+
+/// The CPG alone, without the body (12 s of the network at the physics step): does this
+/// genome make it oscillate? What `eros eval` and the server's results report as `cpg`.
+cpg::CpgOscillation check_cpg(const EpisodeModel& model, const Genome& genome);
 
 }  // namespace eros::evaluator

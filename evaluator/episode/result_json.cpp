@@ -1,7 +1,5 @@
 #include "evaluator/episode/result_json.hpp"
 
-#include "robot_model/cpg/cpg_analysis.hpp"
-
 namespace eros::evaluator {
 
 nlohmann::json result_fields(const EpisodeResult& r) {
@@ -33,9 +31,7 @@ nlohmann::json result_fields(const EpisodeResult& r) {
                         : nlohmann::json(nullptr)}};
 }
 
-nlohmann::json cpg_fields(const EpisodeModel& model, const Genome& genome) {
-  const cpg::CpgOscillation cpg =
-      cpg::analyse_cpg(model.network(), model.problem().synapse_weights(genome), 12.0, model.settings().world.time_step_s);
+nlohmann::json cpg_fields(const cpg::CpgOscillation& cpg) {
   return {{"oscillates", cpg.oscillates}, {"frequency_hz", cpg.frequency_hz}, {"min_amplitude", cpg.min_amplitude}};
 }
 

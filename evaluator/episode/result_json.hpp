@@ -10,9 +10,8 @@ namespace eros::evaluator {
 
 nlohmann::json result_fields(const EpisodeResult& result);
 
-/// The CPG alone, without the body (12 s of the network at the physics step): does this
-/// genome make it oscillate? {"oscillates", "frequency_hz", "min_amplitude"}, as `eros eval`
-/// and the server's results report it.
-nlohmann::json cpg_fields(const EpisodeModel& model, const Genome& genome);
+/// The CPG check (check_cpg) as `eros eval` and the server's results report it:
+/// {"oscillates", "frequency_hz", "min_amplitude"}.
+nlohmann::json cpg_fields(const cpg::CpgOscillation& cpg);
 
 }  // namespace eros::evaluator

@@ -8,8 +8,8 @@
 namespace eros::evaluator::mpi {
 namespace {
 
-constexpr std::uint32_t kJobMagic = 0x45524a31;      // "ERJ1"
-constexpr std::uint32_t kOutcomeMagic = 0x45524f31;  // "ERO1"
+constexpr std::uint32_t kJobMagic = 0x45524a32;      // "ERJ2"
+constexpr std::uint32_t kOutcomeMagic = 0x45524f32;  // "ERO2"
 
 class Writer {
  public:
@@ -91,6 +91,7 @@ std::string encode_job(std::uint64_t id, const EvaluationJob& job) {
   w.put(id);
   w.put_doubles(job.genome);
   w.put_string(to_json(*job.settings).dump());
+  w.put<std::uint8_t>(job.check_cpg);
   return w.take();
 }
 
@@ -101,6 +102,7 @@ WireJob decode_job(const std::string& bytes) {
   job.id = r.get<std::uint64_t>();
   job.genome = r.get_doubles();
   job.settings_json = r.get_string();
+  job.check_cpg = r.get<std::uint8_t>() != 0;
   r.expect_end();
   return job;
 }
@@ -128,6 +130,13 @@ std::string encode_outcome(std::uint64_t id, const EvaluationOutcome& o) {
     w.put_doubles(e.sls->final_gains);
     w.put(e.sls->mean_error);
     w.put<std::int64_t>(e.sls->learning_steps);
+  }
+  w.put<std::uint8_t>(o.cpg.has_value());
+  if (o.cpg) {
+    w.put<std::uint8_t>(o.cpg->oscillates);
+    w.put(o.cpg->frequency_hz);
+    w.put(o.cpg->min_amplitude);
+    w.put_doubles(o.cpg->amplitude);
   }
   return w.take();
 }
@@ -161,6 +170,16 @@ EvaluationOutcome decode_outcome(const std::string& bytes, std::uint64_t& id) {
     sls.mean_error = r.get<double>();
     sls.learning_steps = r.get<std::int64_t>();
     e.sls = sls;
+  }
+  if (r.get<std::uint8_t>() != 0) {
+    cpg::CpgOscillation cpg;
+    cpg.oscillates = r.get<std::uint8_t>() != 0;
+    cpg.frequency_hz = r.get<double>();
+    cpg.min_amplitude = r.get<double>();
+    const std::vector<double> amplitude = r.get_doubles();
+    if (amplitude.size() != cpg.amplitude.size()) throw std::runtime_error("a pool outcome has the wrong number of CPG amplitudes");
+    std::copy(amplitude.begin(), amplitude.end(), cpg.amplitude.begin());
+    o.cpg = cpg;
   }
   r.expect_end();
   return o;

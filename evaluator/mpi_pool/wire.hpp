@@ -10,11 +10,13 @@
 
 namespace eros::evaluator::mpi {
 
-/// A job as sent: its id (unique within the driver's life), genome and episode settings.
+/// A job as sent: its id (unique within the driver's life), genome, episode settings and
+/// whether the CPG check runs with it.
 struct WireJob {
   std::uint64_t id = 0;
   Genome genome;
   std::string settings_json;
+  bool check_cpg = false;
 };
 
 std::string encode_job(std::uint64_t id, const EvaluationJob& job);

@@ -122,6 +122,7 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
       work.job.genome = std::move(wire.genome);
       work.settings = cache.get(wire.settings_json);
       work.job.settings = work.settings.get();
+      work.job.check_cpg = wire.check_cpg;
     } catch (const std::exception& e) {
       transport.abort("worker rank " + std::to_string(transport.rank()) + ": a job from rank 0 is damaged: " + e.what());
     }

@@ -34,8 +34,10 @@ EvaluationOutcome EvaluationPool::evaluate_one(const robot_model::RobotModel& mo
   EvaluationOutcome out;
   const auto start = std::chrono::steady_clock::now();
   const EpisodeSettings& settings = *job.settings;
+  std::optional<EpisodeModel> episode;
   try {
-    out.result = run_episode(model, job.genome, settings);
+    episode.emplace(model, settings);
+    out.result = run_episode(*episode, job.genome);
   } catch (const std::exception& e) {
     out.result = EpisodeResult{};
     out.result.genome = job.genome;
@@ -49,6 +51,12 @@ EvaluationOutcome EvaluationPool::evaluate_one(const robot_model::RobotModel& mo
     out.result.fitness = FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
   }
   out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (job.check_cpg && episode) {  // after wall_ms: that is the episode's time
+    try {
+      out.cpg = check_cpg(*episode, job.genome);
+    } catch (const std::exception&) {  // a genome the network cannot take: no check to report
+    }
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include <deque>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -21,12 +22,14 @@ namespace eros::evaluator {
 struct EvaluationJob {
   Genome genome;
   const EpisodeSettings* settings = nullptr;  ///< must outlive the batch
+  bool check_cpg = false;  ///< also run the CPG check (check_cpg) where the episode runs
 };
 
 struct EvaluationOutcome {
   EpisodeResult result;
   double wall_ms = 0;
   bool cancelled = false;  ///< skipped because its batch was cancelled before it started
+  std::optional<cpg::CpgOscillation> cpg;  ///< when the job asked for it and the check ran
 };
 
 class EvaluationPool {

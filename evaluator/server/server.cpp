@@ -158,10 +158,9 @@ EpisodeSettings Server::episode_for(const EvaluateOverrides& o) const {
 void Server::run_batch(Session& session, const nlohmann::json& id, const EvaluateRequest& request) {
   const auto start = std::chrono::steady_clock::now();
   const EpisodeSettings episode = episode_for(request.overrides);
-  const EpisodeModel episode_model(model_, episode);  // for the CPG check of each result
   std::vector<EvaluationJob> jobs;
   for (const auto& genome : request.genomes)
-    jobs.push_back({genome, &episode});
+    jobs.push_back({genome, &episode, /*check_cpg=*/true});  // on the worker, beside its episode
   std::size_t completed = 0, cancelled = 0;
   pool_.evaluate(
       jobs,
@@ -174,7 +173,7 @@ void Server::run_batch(Session& session, const nlohmann::json& id, const Evaluat
         nlohmann::json line = server_response("result", id);
         line["index"] = index;
         line.update(result_fields(outcome.result));
-        line["cpg"] = cpg_fields(episode_model, jobs[index].genome);
+        line["cpg"] = outcome.cpg ? cpg_fields(*outcome.cpg) : nlohmann::json(nullptr);
         line["wall_ms"] = outcome.wall_ms;
         write(session, line);
       },

@@ -17,6 +17,10 @@ const Genome kGenome{1.546, 1.23, 1.901, 1.676, 2.158, 1.39, 1.12};
 // Every field of the result as JSON, doubles by their bits (JSON alone would not show -0.0).
 std::string fingerprint(const EvaluationOutcome& o) {
   std::string bits = result_fields(o.result).dump() + (o.cancelled ? "c" : "-");
+  if (o.cpg) {
+    bits += cpg_fields(*o.cpg).dump();
+    for (double a : o.cpg->amplitude) bits += std::to_string(a) + ",";
+  }
   for (double v : {o.wall_ms, o.result.fitness.total, o.result.distance_m, o.result.sim_seconds}) {
     char raw[sizeof v];
     std::memcpy(raw, &v, sizeof v);
@@ -26,7 +30,7 @@ std::string fingerprint(const EvaluationOutcome& o) {
 }
 }  // namespace
 
-TEST_CASE("wire: an outcome arrives bit for bit, with and without the SLS and a fall") {
+TEST_CASE("wire: an outcome arrives bit for bit, with and without the SLS, a fall and the CPG check") {
   EpisodeSettings walk;
   walk.seconds = 1.0;
   EpisodeSettings with_sls = walk;
@@ -41,7 +45,15 @@ TEST_CASE("wire: an outcome arrives bit for bit, with and without the SLS and a 
     CHECK(id == 77);
     CHECK(fingerprint(back) == fingerprint(outcome));
     CHECK(back.result.sls.has_value() == (settings == &with_sls));
+    CHECK(!back.cpg);
   }
+  const EvaluationOutcome checked = EvaluationPool::evaluate_one(eros::test::eros_model(), {kGenome, &walk, true});
+  REQUIRE(checked.cpg);
+  std::uint64_t checked_id = 0;
+  const EvaluationOutcome checked_back = mpi::decode_outcome(mpi::encode_outcome(5, checked), checked_id);
+  REQUIRE(checked_back.cpg);
+  CHECK(fingerprint(checked_back) == fingerprint(checked));
+  CHECK(checked_back.cpg->amplitude == checked.cpg->amplitude);
   EvaluationOutcome cancelled;
   cancelled.cancelled = true;
   cancelled.result.valid = false;
@@ -62,6 +74,8 @@ TEST_CASE("wire: a job's settings come back field for field, and damaged bytes a
   const mpi::WireJob job = mpi::decode_job(bytes);
   CHECK(job.id == 9);
   CHECK(job.genome == kGenome);
+  CHECK(!job.check_cpg);
+  CHECK(mpi::decode_job(mpi::encode_job(10, {kGenome, &settings, true})).check_cpg);
   const EpisodeSettings back = mpi::settings_from_json(job.settings_json);
   CHECK(to_json(back) == to_json(settings));
   CHECK(back.world.time_step_s == settings.world.time_step_s);

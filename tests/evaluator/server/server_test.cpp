@@ -112,6 +112,14 @@ TEST_CASE("server: results are the episode's own, one per genome, then batch_don
   for (int index : {0, 2})
     for (const auto& [key, value] : expected.items()) CHECK(by_index[index][key] == value);
   CHECK(by_index[1]["genome"][0] == 1.5);
+  // The CPG check ran with each episode (on the pool's worker), as `eros eval` reports it.
+  const eros::evaluator::EpisodeModel model(eros::test::eros_model(), direct);
+  const json cpg = eros::evaluator::cpg_fields(
+      eros::evaluator::check_cpg(model, eros::evaluator::WalkingProblem::default_genome()));
+  CHECK(cpg["oscillates"] == true);
+  CHECK(by_index[0]["cpg"] == cpg);
+  CHECK(by_index[2]["cpg"] == cpg);
+  CHECK(by_index[1]["cpg"]["frequency_hz"].get<double>() > 0);
 }
 
 TEST_CASE("server: bad lines get errors and the good request on the same connection still runs", "[e2e]") {
