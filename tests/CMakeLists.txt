@@ -25,6 +25,7 @@ add_executable(eros_tests
   evaluator/server/server_test.cpp
   evaluator/server/transport_test.cpp
   evaluator/bench/benchmark_test.cpp
+  evaluator/mpi_pool/poll_pace_test.cpp
   evaluator/mpi_pool/wire_test.cpp
   evaluator/mpi_pool/remote_workers_test.cpp
   cli/cli_test.cpp)

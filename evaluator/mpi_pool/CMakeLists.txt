@@ -1,7 +1,7 @@
 # The evaluation pool on MPI: rank 0 drives, the other ranks evaluate. eros_mpi_pool holds
 # the logic and does not link MPI; the module eros_mpi (liberos_mpi.so) is the only code
 # that does, loaded at run time for --backend mpi.
-add_library(eros_mpi_pool wire.cpp remote_workers.cpp worker.cpp mpi_module.cpp)
+add_library(eros_mpi_pool wire.cpp poll_pace.cpp remote_workers.cpp worker.cpp mpi_module.cpp)
 target_link_libraries(eros_mpi_pool PUBLIC eros_pool PRIVATE ${CMAKE_DL_LIBS})
 
 find_package(MPI COMPONENTS CXX)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "evaluator/mpi_pool/poll_pace.hpp"
 #include "evaluator/mpi_pool/wire.hpp"
 
 namespace eros::evaluator::mpi {
@@ -38,6 +39,7 @@ RemoteWorkers::RemoteWorkers(Transport& transport, const LivenessSettings& liven
   for (int r = 1; r < transport_.size(); ++r)
     for (int t = 0; t < threads[static_cast<std::size_t>(r)] * kJobsPerThread; ++t) slot_rank_.push_back(r);
   workers_ = workers;
+  answered_ = std::vector<std::condition_variable>(slot_rank_.size());
   receiver_ = std::thread([this] { receive_loop(); });
 }
 
@@ -57,7 +59,7 @@ EvaluationOutcome RemoteWorkers::run(int slot, const EvaluationJob& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     id = next_id_++;
-    waiting_[id] = rank;
+    waiting_[id] = {rank, slot};
   }
   const std::string bytes = encode_job(id, job);
   {
@@ -65,7 +67,7 @@ EvaluationOutcome RemoteWorkers::run(int slot, const EvaluationJob& job) {
     transport_.send(rank, Tag::job, bytes);
   }
   std::unique_lock<std::mutex> lock(mutex_);
-  answered_.wait(lock, [&] { return answers_.count(id) != 0; });
+  answered_[static_cast<std::size_t>(slot)].wait(lock, [&] { return answers_.count(id) != 0; });
   EvaluationOutcome outcome = std::move(answers_.at(id));
   answers_.erase(id);
   return outcome;
@@ -86,17 +88,18 @@ void RemoteWorkers::check_silence(Clock::time_point now) {
 }
 
 void RemoteWorkers::receive_loop() {
-  // Polls (MPI has no wait that does not spin a core), backing off while nothing comes: up
-  // to 2 ms with jobs out (each worker thread has its next job already), 10 ms when idle.
-  constexpr auto kFirst = std::chrono::microseconds(200);
-  auto interval = kFirst;
+  // Every slot full: each worker thread has its next job, so a result may wait a while
+  // (busy). A free slot: the batch is ending and its last results are awaited (urgent; the
+  // cores it leaves idle pay for the polls). Nothing out: idle. poll_pace.hpp.
+  PollPace pace;
   auto last_beat = Clock::now();
   for (;;) {
-    bool idle;
+    Need need;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       if (stopping_ && waiting_.empty()) return;
-      idle = waiting_.empty();
+      need = waiting_.empty() ? Need::idle
+                              : waiting_.size() < slot_rank_.size() ? Need::urgent : Need::busy;
     }
     std::optional<Message> m;
     {
@@ -110,12 +113,10 @@ void RemoteWorkers::receive_loop() {
       if (!m) check_silence(now);
     }
     if (!m) {
-      std::this_thread::sleep_for(interval);
-      interval = std::min<std::chrono::microseconds>(interval * 2, idle ? std::chrono::microseconds(10000)
-                                                                        : std::chrono::microseconds(2000));
+      std::this_thread::sleep_for(pace.next(need, Clock::now()));
       continue;
     }
-    interval = kFirst;
+    pace.activity(Clock::now());
     if (m->source >= 1 && m->source < transport_.size())
       last_heard_[static_cast<std::size_t>(m->source)] = Clock::now();
     if (m->tag != Tag::result) continue;
@@ -127,16 +128,18 @@ void RemoteWorkers::receive_loop() {
       std::lock_guard<std::mutex> lock(transport_mutex_);
       transport_.abort("a result from worker rank " + std::to_string(m->source) + " is damaged: " + e.what());
     }
+    pace.episode_took(outcome.wall_ms);
     std::lock_guard<std::mutex> lock(mutex_);
     const auto it = waiting_.find(id);
-    if (it == waiting_.end() || it->second != m->source) {
+    if (it == waiting_.end() || it->second.rank != m->source) {
       std::lock_guard<std::mutex> transport_lock(transport_mutex_);
       transport_.abort("worker rank " + std::to_string(m->source) + " answered job " + std::to_string(id) +
                        ", which it was not given");
     }
+    const int slot = it->second.slot;
     waiting_.erase(it);
     answers_[id] = std::move(outcome);
-    answered_.notify_all();
+    answered_[static_cast<std::size_t>(slot)].notify_one();
   }
 }
 

@@ -60,9 +60,12 @@ class RemoteWorkers {
   int workers_ = 0;
   std::mutex transport_mutex_;  ///< one thread at a time in the transport
   std::mutex mutex_;            ///< guards what follows
-  std::condition_variable answered_;
+  std::vector<std::condition_variable> answered_;  ///< per slot: wakes only the slot whose job came back
   std::uint64_t next_id_ = 1;
-  std::map<std::uint64_t, int> waiting_;  ///< job id -> rank, sent and not yet answered
+  struct Sent {
+    int rank, slot;
+  };
+  std::map<std::uint64_t, Sent> waiting_;  ///< sent and not yet answered, by job id
   std::map<std::uint64_t, EvaluationOutcome> answers_;
   std::vector<std::chrono::steady_clock::time_point> last_heard_;  ///< per rank
   bool stopping_ = false;

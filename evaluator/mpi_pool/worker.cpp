@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "evaluator/mpi_pool/poll_pace.hpp"
 #include "evaluator/mpi_pool/wire.hpp"
 
 namespace eros::evaluator::mpi {
@@ -47,6 +48,7 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
   std::deque<Work> inbox;
   std::deque<std::pair<std::uint64_t, EvaluationOutcome>> outbox;
   bool stopping = false;
+  int running = 0;  // evaluation threads with a job
   std::vector<std::thread> evaluators;
   for (int t = 0; t < threads; ++t)
     evaluators.emplace_back([&] {
@@ -58,9 +60,11 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
           if (inbox.empty()) return;
           work = std::move(inbox.front());
           inbox.pop_front();
+          ++running;
         }
         EvaluationOutcome outcome = EvaluationPool::evaluate_one(model, work.job);  // as the thread pool does
         std::lock_guard<std::mutex> lock(mutex);
+        --running;
         outbox.emplace_back(work.id, std::move(outcome));
         result_ready.notify_one();
       }
@@ -77,21 +81,22 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
 
   transport.send(0, Tag::hello, encode_count(threads));
   auto last_heard = Clock::now(), last_beat = Clock::now();
-  // Polls rank 0 (MPI has no wait that does not spin a core; each probe runs MPI's progress
-  // engine): every 200 µs for 5 ms after a result went out (the job that replaces it is on
-  // its way), else backing off to 10 ms; a finished job wakes it at once.
-  constexpr auto kFirst = std::chrono::microseconds(200);
-  auto interval = kFirst;
-  auto last_sent = Clock::now();
+  // Polls rank 0 (poll_pace.hpp): urgent while a thread has no job and others run (its next
+  // job is on its way), busy while every thread has one (a new job is not needed before one
+  // ends, and an ending job wakes this loop at once), idle when none has.
+  PollPace pace;
   for (;;) {
+    Need need;
     {
       std::lock_guard<std::mutex> lock(mutex);
       while (!outbox.empty()) {
         transport.send(0, Tag::result, encode_outcome(outbox.front().first, outbox.front().second));
+        pace.episode_took(outbox.front().second.wall_ms);
+        pace.activity(Clock::now());
         outbox.pop_front();
-        interval = kFirst;
-        last_sent = Clock::now();
       }
+      const bool thread_free = inbox.empty() && running < threads;
+      need = !thread_free ? Need::busy : running == 0 ? Need::idle : Need::urgent;
     }
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - last_beat).count() >= liveness.heartbeat_s) {
@@ -106,13 +111,11 @@ int run_worker(const robot_model::RobotModel& model, Transport& transport, int t
         return finish(1);
       }
       std::unique_lock<std::mutex> lock(mutex);
-      result_ready.wait_for(lock, interval, [&] { return !outbox.empty(); });
-      if (Clock::now() - last_sent > std::chrono::milliseconds(5))
-        interval = std::min<std::chrono::microseconds>(interval * 2, std::chrono::milliseconds(10));
+      result_ready.wait_for(lock, pace.next(need, Clock::now()), [&] { return !outbox.empty(); });
       continue;
     }
-    interval = kFirst;
     last_heard = Clock::now();
+    pace.activity(last_heard);
     if (m->tag == Tag::stop) return finish(0);
     if (m->tag != Tag::job) continue;
     Work work;
