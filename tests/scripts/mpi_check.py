@@ -8,7 +8,8 @@
   `mpirun ... --resume` ends with the events of the unbroken run;
 - a hung worker (SIGSTOP) ends the job within its --peer-timeout, with a message;
 - bad arguments end the job at once; a single process refuses --backend mpi;
-- `eros serve --backend mpi` answers as `eros serve` does, bit for bit, and exits 0 at the
+- `eros serve --backend mpi` answers as `eros serve` does, bit for bit (CPG checks, and a
+  diverging episode invalid as on threads), and exits 0 at the
   end of its input and on SIGUSR1 to mpirun (which forwards it; SIGTERM it turns into
   killing the job);
 - SIGUSR1 to mpirun stops an evolution cleanly (exit 130), and it resumes to the unbroken run.
@@ -34,7 +35,10 @@ MPIRUN = ["mpirun", "--oversubscribe"]
 ENV = checklib.mpi_env()
 REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12],'
             '[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.2,1.3,1.4,1.5,1.6,1.7,1.8],[2,2,2,2,2,2,2]],"settings":{"seconds":1}}\n'
-            '{"type":"status","id":2}\n')
+            '{"type":"status","id":2}\n'
+            # an episode that diverges (a torso faster than 0.01 m/s counts as a runaway): invalid, as on threads
+            '{"type":"evaluate","id":3,"genomes":[[1.5,1.5,1.5,1.5,1.5,1.5,1.5]],'
+            '"settings":{"seconds":1,"episode":{"runaway_speed_mps":0.01}}}\n')
 
 
 def fail(message):
@@ -184,7 +188,7 @@ def check_refusals(eros, work):
 
 def results(text):
     out = [json.loads(line) for line in text.splitlines()]
-    found = sorted((e for e in out if e["type"] == "result"), key=lambda e: e["index"])
+    found = sorted((e for e in out if e["type"] == "result"), key=lambda e: (e["id"], e["index"]))
     for e in found:
         e.pop("wall_ms")
     return found
@@ -195,8 +199,12 @@ def check_serve(eros):
     over_mpi = run(mpi(3, eros, "serve", "--backend", "mpi"), input=REQUESTS)
     if threads.returncode != 0 or over_mpi.returncode != 0:
         fail(f"serve: exit {threads.returncode} (threads), {over_mpi.returncode} (mpi): {over_mpi.stderr}")
-    if len(results(over_mpi.stdout)) != 4 or results(over_mpi.stdout) != results(threads.stdout):
+    if len(results(over_mpi.stdout)) != 5 or results(over_mpi.stdout) != results(threads.stdout):
         fail("serve: the results on MPI differ from the thread pool's")
+    diverged = results(over_mpi.stdout)[-1]
+    if diverged["valid"] or "diverge" not in diverged["reason"] or not all(e["cpg"]["oscillates"] for e in
+                                                                          results(over_mpi.stdout)[:3]):
+        fail(f"serve on MPI: the diverging episode or the CPG checks: {diverged}")
     job = subprocess.Popen(mpi(3, eros, "serve", "--backend", "mpi", "--listen", "0"), env=ENV, stdin=subprocess.PIPE,
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     listening = json.loads(job.stdout.readline())
@@ -212,7 +220,8 @@ def check_serve(eros):
         fail("serve --listen on MPI did not end within 30 s of SIGUSR1")
     if job.returncode != 0:
         fail(f"serve --listen on MPI exited {job.returncode} on SIGUSR1")
-    print("mpi_check: serve on MPI answers bit for bit as on threads, and exits 0 at its input's end and on SIGUSR1")
+    print("mpi_check: serve on MPI answers bit for bit as on threads (a diverging episode invalid there too), "
+          "and exits 0 at its input's end and on SIGUSR1")
 
 
 def main():
