@@ -150,6 +150,15 @@ ENDED = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "NODE_FAIL", "OUT_OF_MEM
          "PREEMPTED"}
 
 
+def resumed_run(log):
+    """The lines evolve.sbatch wrote from its run with --resume on (empty before it starts)."""
+    if not os.path.exists(log):
+        return []
+    text = open(log).read().splitlines()
+    starts = [i for i, line in enumerate(text) if line.startswith("eros-evolve: ") and " --resume " in line]
+    return text[starts[0]:] if starts else []
+
+
 def free_port():
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
@@ -243,11 +252,14 @@ def check_real_slurm(eros, work):
         wait_until(lambda: lines(out) >= 40, 120, "40 events from the Slurm job")
         cluster.run(["scancel", "--signal=USR1", "--batch", job_id])  # as --signal=B:USR1@300 does
         wait_until(lambda: (cluster.job(job_id) or {}).get("Restarts") == "1", 120, "a requeue")
-        wait_until(lambda: cluster.start_now(job_id), 120, "the requeued job to start")
-        wait_until(lambda: cluster.ended(job_id, restarts=1), 300, "the requeued job to end")
+        # Judged by the job's own log: while it is requeued, Slurm may show the first run's end
+        # state (FAILED, exit 130) for a moment with Restarts=1 already counted.
+        wait_until(lambda: cluster.start_now(job_id) and resumed_run(log), 120, "the requeued job to start")
+        wait_until(lambda: any(" exit " in line for line in resumed_run(log)) and cluster.ended(job_id, restarts=1),
+                   300, "the requeued job to end")
         text = open(log).read()
-        resumed = [line for line in text.splitlines() if line.startswith("eros-evolve: ") and " --resume " in line]
-        if "requeued" not in text or len(resumed) != 1:
+        if "requeued" not in text or [line for line in resumed_run(log) if " exit " in line] != [
+                line for line in resumed_run(log) if line.endswith(" exit 0")]:
             fail(f"real Slurm: the job did not requeue and resume: {text}")
         if cluster.job(job_id)["JobState"] != "COMPLETED" or events(out) != events(reference):
             fail(f"real Slurm: the requeued job ({cluster.job(job_id)['JobState']}) did not end as the unbroken run: "
