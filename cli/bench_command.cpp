@@ -119,7 +119,12 @@ int bench_command(int argc, char** argv) {
                      {"memory_per_worker_bytes", r.bytes_per_world.median}}},
                    {"server_throughput", server},
                    {"world_build_teardown_us", to_json(r.build_teardown_us)},
-                   {"bytes_per_world", to_json(r.bytes_per_world)}});
+                   {"bytes_per_world", to_json(r.bytes_per_world)},
+                   {"terrain_make_us", to_json(r.terrain_make_us)},
+                   {"terrain_world_build_teardown_us", to_json(r.terrain_build_teardown_us)},
+                   {"terrain_walking_episode_ms", to_json(r.terrain_episode_ms)},
+                   {"terrain_roughness_m", evaluator::bench_terrain().roughness_m},
+                   {"terrain_cell_m", evaluator::bench_terrain().cell_m}});
   return 0;
 }
 

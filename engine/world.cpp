@@ -37,7 +37,8 @@ std::string validate(const WorldSettings& s) {
   return why.str();
 }
 
-World::World(const WorldSettings& settings) : settings_(settings) {
+World::World(const WorldSettings& settings, std::shared_ptr<const Heightfield> terrain)
+    : settings_(settings), terrain_(std::move(terrain)) {
   if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("world settings: " + why);
   btDefaultCollisionConstructionInfo info;
   info.m_defaultMaxPersistentManifoldPoolSize = settings.collision_pool_size;
@@ -57,8 +58,25 @@ World::World(const WorldSettings& settings) : settings_(settings) {
   dynamics_->setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity_mps2)));
   dynamics_->getSolverInfo().m_numIterations = settings.solver_iterations;
 
-  ground_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
   ground_ = std::make_unique<btCollisionObject>();
+  if (terrain_) {
+    // Bullet centres a heightfield on its bounding box: place that centre where the grid's is.
+    const Heightfield& t = *terrain_;
+    const double low = t.min_height_m - 0.01, high = t.max_height_m + 0.01;  // never a flat box
+    auto shape = std::make_unique<btHeightfieldTerrainShape>(t.columns, t.rows, t.heights_m.data(),
+                                                             static_cast<btScalar>(low), static_cast<btScalar>(high),
+                                                             2, false);
+    shape->setLocalScaling(btVector3(static_cast<btScalar>(t.cell_m), static_cast<btScalar>(t.cell_m), 1));
+    ground_shape_ = std::move(shape);
+    btTransform place;
+    place.setIdentity();
+    place.setOrigin(btVector3(static_cast<btScalar>(t.origin_x_m + 0.5 * (t.columns - 1) * t.cell_m),
+                              static_cast<btScalar>(t.origin_y_m + 0.5 * (t.rows - 1) * t.cell_m),
+                              static_cast<btScalar>(0.5 * (low + high))));
+    ground_->setWorldTransform(place);
+  } else {
+    ground_shape_ = std::make_unique<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+  }
   ground_->setCollisionShape(ground_shape_.get());
   ground_->setFriction(static_cast<btScalar>(settings.ground_friction));
   if (settings.ground_spinning_friction_m > 0)
@@ -74,6 +92,10 @@ World::~World() {
   for (auto& b : bodies_) dynamics_->removeMultiBody(b.get());
   for (auto& c : colliders_) dynamics_->removeCollisionObject(c.get());
   dynamics_->removeCollisionObject(ground_.get());
+}
+
+double World::ground_height_m(double x_m, double y_m) const {
+  return terrain_ ? terrain_->height_at(x_m, y_m) : 0.0;
 }
 
 void World::step() {

@@ -1,6 +1,7 @@
 #pragma once
-// A headless Bullet multibody world: fixed time step, a flat ground plane, ownership of
-// everything added to it, and contact-force queries. Nothing here knows about EROS.
+// A headless Bullet multibody world: fixed time step, the ground (a flat plane, or a
+// heightfield: engine/terrain.hpp), ownership of everything added to it, and contact-force
+// queries. Nothing here knows about EROS.
 
 #include <memory>
 #include <optional>
@@ -13,8 +14,10 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include "engine/joint_space_solver.hpp"
+#include "engine/terrain.hpp"
 
 namespace eros::engine {
 
@@ -56,8 +59,9 @@ struct GroundContact {
 
 class World {
  public:
-  /// Throws std::invalid_argument when validate(settings) is not empty.
-  explicit World(const WorldSettings& settings);
+  /// Throws std::invalid_argument when validate(settings) is not empty. `terrain`: the
+  /// ground, kept alive by the world; nullptr: the flat plane z = 0.
+  explicit World(const WorldSettings& settings, std::shared_ptr<const Heightfield> terrain = nullptr);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -79,6 +83,9 @@ class World {
   btMultiBodyConstraint* add_constraint(std::unique_ptr<btMultiBodyConstraint> constraint);
 
   const btCollisionObject& ground() const { return *ground_; }
+  /// The ground's height under (x, y) (m): 0 on the plane.
+  double ground_height_m(double x_m, double y_m) const;
+  const Heightfield* terrain() const { return terrain_.get(); }
 
   /// The joint-space solver's counters; nullptr under the sequential-impulse solver.
   const JointSpaceSolverStats* joint_space_stats() const;
@@ -90,6 +97,7 @@ class World {
 
  private:
   WorldSettings settings_;
+  std::shared_ptr<const Heightfield> terrain_;
   long long steps_ = 0;
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;

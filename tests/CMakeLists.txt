@@ -1,4 +1,5 @@
 add_executable(eros_tests
+  engine/terrain_test.cpp
   engine/world_test.cpp
   engine/articulation_test.cpp
   engine/joint_space_solver_test.cpp
@@ -14,6 +15,7 @@ add_executable(eros_tests
   evaluator/episode/fitness_test.cpp
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp
+  evaluator/episode/terrain_episode_test.cpp
   evaluator/episode/stability_learning_test.cpp
   evaluator/episode/disturbance_test.cpp
   evaluator/episode/settings_json_test.cpp
@@ -78,6 +80,12 @@ if(EROS_PYTHON)
            COMMAND ${CMAKE_COMMAND} -E env ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/sweep_check.py
                    $<TARGET_FILE:eros> ${PROJECT_SOURCE_DIR}/scripts/examples/sweep_small.json)
   set_tests_properties(sweep_small PROPERTIES LABELS "e2e;slow")
+  # The default walk on the plane and on 5 mm bumps (it falls there, on every ground).
+  add_test(NAME terrain_survey_small
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/terrain_survey.py --eros $<TARGET_FILE:eros>
+                   --roughness 0,0.005 --seeds 2 --jobs 2)
+  set_tests_properties(terrain_survey_small PROPERTIES LABELS e2e
+                       PASS_REGULAR_EXPRESSION "\\| 0 \\| 0 \\| 1 \\| 1 \\| 2\\.[0-9]+ \\|.*\\| 5 \\| 0 \\| 2 \\| 0 \\|")
   add_test(NAME eroslib_check
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/eroslib_check.py $<TARGET_FILE:eros>)
   # A real full disk (a small tmpfs in a private mount namespace); skipped where none can be made.

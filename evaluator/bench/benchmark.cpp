@@ -38,8 +38,9 @@ double heap_bytes_in_use() {
 struct StandingRobot {
   engine::World world;
   robot_model::Robot robot;
-  StandingRobot(const robot_model::RobotModel& model, const engine::WorldSettings& w, const robot_model::ServoSettings& s)
-      : world(w), robot(world, model, s, placement(model)) {}
+  StandingRobot(const robot_model::RobotModel& model, const engine::WorldSettings& w, const robot_model::ServoSettings& s,
+                std::shared_ptr<const engine::Heightfield> terrain = nullptr)
+      : world(w, std::move(terrain)), robot(world, model, s, placement(model)) {}
   static robot_model::Placement placement(const robot_model::RobotModel& model) {
     robot_model::Placement p;
     p.joint_angles_rad = robot_model::standing_posture(model);
@@ -196,6 +197,31 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
   }
   result.build_teardown_us = stat_of(build_us);
   result.bytes_per_world = stat_of(bytes);
+
+  tell("uneven ground: drawing it, and a world on it");
+  std::vector<double> make_us, terrain_build_us;
+  for (int r = 0; r < settings.repeats; ++r) {
+    auto start = Clock::now();
+    std::shared_ptr<const engine::Heightfield> terrain;
+    for (int b = 0; b < settings.builds_per_repeat; ++b) terrain = engine::make_terrain(bench_terrain());
+    make_us.push_back(microseconds_since(start) / settings.builds_per_repeat);
+    start = Clock::now();
+    for (int b = 0; b < settings.builds_per_repeat; ++b) StandingRobot standing(model, default_world, default_servos, terrain);
+    terrain_build_us.push_back(microseconds_since(start) / settings.builds_per_repeat);
+  }
+  result.terrain_make_us = stat_of(make_us);
+  tell("the walking episode on uneven ground");
+  EpisodeSettings rough;
+  rough.seconds = settings.episode_seconds;
+  rough.terrain = bench_terrain();
+  std::vector<double> rough_ms;
+  for (int r = 0; r < settings.repeats; ++r) {
+    const auto start = Clock::now();
+    run_episode(model, WalkingProblem::default_genome(), rough);
+    rough_ms.push_back(microseconds_since(start) / 1000);
+  }
+  result.terrain_episode_ms = stat_of(rough_ms);
+  result.terrain_build_teardown_us = stat_of(terrain_build_us);
   return result;
 }
 

@@ -52,12 +52,23 @@ struct PoolScaling {
   Stat ratio;                   ///< all / one, per repeat (measured back to back)
 };
 
+/// The uneven ground the terrain figures use: 2 mm bumps of 5 cm on the default 10 m x 4 m
+/// (the default walk crosses it upright; at 5 mm it falls).
+inline engine::TerrainSettings bench_terrain() {
+  engine::TerrainSettings t;
+  t.roughness_m = 0.002;
+  return t;
+}
+
 struct BenchResult {
   EpisodeCost episode;
   PoolScaling pool;
   std::vector<StepCost> step_costs;
   Stat build_teardown_us;   ///< one World + Robot built and destroyed
   Stat bytes_per_world;     ///< heap held by one World + Robot after 10 steps
+  Stat terrain_make_us;     ///< the default uneven ground drawn (kBenchTerrain): once per episode model
+  Stat terrain_build_teardown_us;  ///< one World + Robot on that ground built and destroyed
+  Stat terrain_episode_ms;  ///< the walking episode of `episode`, on that ground
   int repeats = 0;
 };
 

@@ -26,6 +26,7 @@ std::string validate(const EpisodeSettings& s) {
   if (!(std::isfinite(s.seconds) && s.seconds > 0 && s.seconds <= 3600))
     return "seconds must be in (0, 3600], got " + nlohmann::json(s.seconds).dump();
   if (std::string why = engine::validate(s.world); !why.empty()) return why;
+  if (std::string why = engine::validate(s.terrain); !why.empty()) return why;
   if (std::string why = robot_model::validate(s.servos); !why.empty()) return why;
   if (s.world.solver == engine::WorldSettings::Solver::joint_space && s.servos.mode != robot_model::ServoSettings::Mode::servo)
     return "the joint_space solver needs servos.mode \"servo\" (its servos are PD laws in the mass matrix); with "
@@ -53,12 +54,13 @@ EpisodeModel::EpisodeModel(const robot_model::RobotModel& robot, const EpisodeSe
       network_(cpg::MatsuokaNetwork::eros(settings_.walking.oscillator)),
       controller_(robot, settings_.walking),
       pushes_(push_schedule(settings_.disturbance, settings_.seconds)),
+      terrain_(engine::make_terrain(settings_.terrain)),
       tick_s_(settings_.world.time_step_s * settings_.physics_steps_per_control_tick),
       ticks_(std::llround(settings_.seconds / tick_s_)) {}
 
 EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
     : genome(genome),
-      world(model.settings().world),
+      world(model.settings().world, model.terrain()),
       robot(world, model.robot(), model.settings().servos, initial_placement(model)),
       cpg(model.network(), model.problem().synapse_weights(genome)),
       noise(model.settings().disturbance),
@@ -66,6 +68,7 @@ EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
       sensors(robot.read_sensors()),
       seen(sensors),
       start_position_m(sensors.torso_position_m),
+      start_height_m(start_position_m.z() - world.ground_height_m(start_position_m.x(), start_position_m.y())),
       previous_yaw_rad(sensors.torso_yaw_rad),
       fitness(model.settings().fitness, model.settings().seconds, model.settings().fall.max_tilt_rad) {
   if (model.settings().sls.enabled) sls.emplace(model.settings().sls, model.tick_s());
@@ -116,7 +119,10 @@ void step_physics(const EpisodeModel& model, EpisodeData& d) {
   sums.rms_pitch_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.y(), 2);
   sums.rms_roll_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.x(), 2);
   ++d.measured_ticks;
-  if (has_fallen(settings.fall, s.torso_position_m.z(), d.start_position_m.z(), s.torso_pitch_rad, s.torso_roll_rad)) {
+  // Heights above the ground under the torso: on a slope or bumps the absolute z says nothing.
+  const double torso_height_m =
+      s.torso_position_m.z() - d.world.ground_height_m(s.torso_position_m.x(), s.torso_position_m.y());
+  if (has_fallen(settings.fall, torso_height_m, d.start_height_m, s.torso_pitch_rad, s.torso_roll_rad)) {
     d.fell = true;
     d.fall_time_s = d.sim_seconds;
   }

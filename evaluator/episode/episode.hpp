@@ -34,6 +34,7 @@ namespace eros::evaluator {
 struct EpisodeSettings {
   double seconds = 9.0;  ///< the paper's episode length (s)
   engine::WorldSettings world = default_world();  ///< default_physics.hpp
+  engine::TerrainSettings terrain;    ///< the ground (flat by default; engine/terrain.hpp)
   robot_model::ServoSettings servos;
   cpg::WalkingDesign walking;
   FitnessSettings fitness;
@@ -87,6 +88,8 @@ class EpisodeModel {
   const cpg::MatsuokaNetwork& network() const { return network_; }
   const cpg::WalkingController& controller() const { return controller_; }
   const std::vector<Push>& pushes() const { return pushes_; }
+  /// The ground every world of this episode stands on; nullptr: the flat plane.
+  const std::shared_ptr<const engine::Heightfield>& terrain() const { return terrain_; }
   int physics_steps_per_tick() const { return settings_.physics_steps_per_control_tick; }
   double tick_s() const { return tick_s_; }      ///< control tick (s)
   long long ticks() const { return ticks_; }     ///< control ticks in the planned time
@@ -98,6 +101,7 @@ class EpisodeModel {
   cpg::MatsuokaNetwork network_;
   cpg::WalkingController controller_;
   std::vector<Push> pushes_;
+  std::shared_ptr<const engine::Heightfield> terrain_;
   double tick_s_;
   long long ticks_;
 };
@@ -132,6 +136,7 @@ struct EpisodeData {
 
   // Metrics, from true readings.
   Eigen::Vector3d start_position_m;
+  double start_height_m;  ///< of the torso above the ground under it, at t = 0
   double previous_yaw_rad;
   FitnessAccumulator fitness;
   Oscillation squared_sums;              ///< sums of squares of the Oscillation terms

@@ -7,8 +7,9 @@
 namespace eros::evaluator {
 
 struct FallCriteria {
-  /// Fallen when the torso's centre of mass sinks below this fraction of its starting height:
-  /// the standing crouch keeps it near 0.95, a knee on the ground puts it near 0.5.
+  /// Fallen when the torso's centre of mass sinks below this fraction of its starting height,
+  /// both measured above the ground under the torso: the standing crouch keeps it near 0.95,
+  /// a knee on the ground puts it near 0.5.
   double min_torso_height_fraction = 0.7;
   /// Fallen when |pitch| or |roll| of the torso exceeds this (rad, about 40°).
   double max_tilt_rad = 0.7;

@@ -28,6 +28,16 @@ void fields(engine::WorldSettings& s, V&& visit) {
 }
 
 template <class V>
+void fields(engine::TerrainSettings& s, V&& visit) {
+  visit("roughness_m", s.roughness_m, "m: peak height of the bumps above or below the mean ground (0 with slope 0: the flat plane)");
+  visit("cell_m", s.cell_m, "m: horizontal scale of the bumps (one random height per grid corner)");
+  visit("seed", s.seed, "of the bumps");
+  visit("slope_deg", s.slope_deg, "°: the ground rises along +x beyond the flat start pad (negative: falls)");
+  visit("length_m", s.length_m, "m: extent of the uneven ground along x, from −1 m");
+  visit("width_m", s.width_m, "m: its extent along y, centred on the start");
+}
+
+template <class V>
 void fields(robot_model::ServoSettings& s, V&& visit) {
   visit("mode", s.mode, "\"motor\" (velocity servo rows), \"pd\" (explicit torques) or \"servo\" (implicit PD rows)");
   visit("motor_gain_per_s", s.motor_gain_per_s, "1/s: motor joint speed per rad of position error");
@@ -87,7 +97,7 @@ void fields(FitnessSettings& s, V&& visit) {
 
 template <class V>
 void fields(FallCriteria& s, V&& visit) {
-  visit("min_torso_height_fraction", s.min_torso_height_fraction, "fallen below this fraction of the start height");
+  visit("min_torso_height_fraction", s.min_torso_height_fraction, "fallen below this fraction of the start height (heights above the ground under the torso)");
   visit("max_tilt_rad", s.max_tilt_rad, "rad: fallen beyond this |pitch| or |roll|");
 }
 
@@ -134,6 +144,7 @@ template <class V>
 void fields(EpisodeSettings& s, V&& visit) {
   visit("seconds", s.seconds, "s: episode length");
   visit.section("world", s.world);
+  visit.section("terrain", s.terrain);
   visit.section("servos", s.servos);
   visit.section("walking", s.walking);
   visit.section("fitness", s.fitness);

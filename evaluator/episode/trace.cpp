@@ -64,6 +64,11 @@ TraceWriter::TraceWriter(std::ostream& out, const EpisodeModel& model)
     const StabilityLearner sls(settings.sls, settings.world.time_step_s);
     header["sls_initial_weights"] = network_json(sls.network());
   }
+  if (const auto& ground = model.terrain()) {  // uneven ground: the heights it walked on (none on the plane)
+    header["terrain"] = {{"columns", ground->columns},       {"rows", ground->rows},
+                         {"cell_m", ground->cell_m},         {"origin_x_m", ground->origin_x_m},
+                         {"origin_y_m", ground->origin_y_m}, {"heights_m", ground->heights_m}};
+  }
   write_line(header.dump());
 }
 

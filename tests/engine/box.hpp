@@ -7,13 +7,13 @@
 
 namespace eros::test {
 
-// A free 1 kg box (0.1 m cube) on the ground, as a one-body multibody.
-inline btMultiBody* add_box(eros::engine::World& world, double z) {
+// A free 1 kg box (0.1 m cube) at (x, y, z), as a one-body multibody.
+inline btMultiBody* add_box(eros::engine::World& world, double z, double x = 0, double y = 0) {
   const btScalar half = 0.05;
   const btScalar mass = 1.0;
   const btScalar inertia = mass * (2 * (2 * half) * (2 * half)) / 12;
   auto body = std::make_unique<btMultiBody>(0, mass, btVector3(inertia, inertia, inertia), false, false);
-  body->setBasePos(btVector3(0, 0, btScalar(z)));
+  body->setBasePos(btVector3(btScalar(x), btScalar(y), btScalar(z)));
   body->finalizeMultiDof();
   body->setLinearDamping(0);
   body->setAngularDamping(0);

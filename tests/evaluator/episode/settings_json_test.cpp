@@ -75,6 +75,7 @@ std::size_t leaves(const Json& j) {
 
 TEST_CASE("settings: every member of every settings struct is in the registry") {
   CHECK(registered<eros::engine::WorldSettings>() == member_count<eros::engine::WorldSettings>());
+  CHECK(registered<eros::engine::TerrainSettings>() == member_count<eros::engine::TerrainSettings>());
   CHECK(registered<eros::robot_model::ServoSettings>() == member_count<eros::robot_model::ServoSettings>());
   CHECK(registered<eros::cpg::MatsuokaParameters>() == member_count<eros::cpg::MatsuokaParameters>());
   CHECK(registered<eros::cpg::WalkingDesign>() == member_count<eros::cpg::WalkingDesign>());
