@@ -8,8 +8,8 @@
   `mpirun ... --resume` ends with the events of the unbroken run;
 - a hung worker (SIGSTOP) ends the job within its --peer-timeout, with a message;
 - bad arguments end the job at once; a single process refuses --backend mpi;
-- `eros serve --backend mpi` answers as `eros serve` does, bit for bit (CPG checks, and a
-  diverging episode invalid as on threads), and exits 0 at the
+- `eros serve --backend mpi` answers as `eros serve` does, bit for bit (CPG checks, a
+  diverging episode invalid as on threads, an episode on uneven ground), and exits 0 at the
   end of its input and on SIGUSR1 to mpirun (which forwards it; SIGTERM it turns into
   killing the job);
 - SIGUSR1 to mpirun stops an evolution cleanly (exit 130), and it resumes to the unbroken run.
@@ -38,7 +38,10 @@ REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,
             '{"type":"status","id":2}\n'
             # an episode that diverges (a torso faster than 0.01 m/s counts as a runaway): invalid, as on threads
             '{"type":"evaluate","id":3,"genomes":[[1.5,1.5,1.5,1.5,1.5,1.5,1.5]],'
-            '"settings":{"seconds":1,"episode":{"runaway_speed_mps":0.01}}}\n')
+            '"settings":{"seconds":1,"episode":{"runaway_speed_mps":0.01}}}\n'
+            # uneven ground: the worker draws the same heightfield from the settings
+            '{"type":"evaluate","id":4,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12]],'
+            '"settings":{"seconds":3,"episode":{"terrain":{"roughness_m":0.003,"seed":9}}}}\n')
 
 
 def fail(message):
@@ -199,9 +202,9 @@ def check_serve(eros):
     over_mpi = run(mpi(3, eros, "serve", "--backend", "mpi"), input=REQUESTS)
     if threads.returncode != 0 or over_mpi.returncode != 0:
         fail(f"serve: exit {threads.returncode} (threads), {over_mpi.returncode} (mpi): {over_mpi.stderr}")
-    if len(results(over_mpi.stdout)) != 5 or results(over_mpi.stdout) != results(threads.stdout):
+    if len(results(over_mpi.stdout)) != 6 or results(over_mpi.stdout) != results(threads.stdout):
         fail("serve: the results on MPI differ from the thread pool's")
-    diverged = results(over_mpi.stdout)[-1]
+    diverged = results(over_mpi.stdout)[-2]
     if diverged["valid"] or "diverge" not in diverged["reason"] or not all(e["cpg"]["oscillates"] for e in
                                                                           results(over_mpi.stdout)[:3]):
         fail(f"serve on MPI: the diverging episode or the CPG checks: {diverged}")
