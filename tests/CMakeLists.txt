@@ -22,6 +22,7 @@ add_executable(eros_tests
   evaluator/episode/trace_test.cpp
   evaluator/pool/pool_test.cpp
   evaluator/evolution/evolution_test.cpp
+  evaluator/evolution/trials_test.cpp
   evaluator/evolution/checkpoint_test.cpp
   evaluator/server/protocol_test.cpp
   evaluator/server/server_test.cpp

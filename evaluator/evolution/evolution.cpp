@@ -32,11 +32,13 @@ std::string validate(const EvolutionSettings& s) {
   if (std::string why = ga::validate(s.ga); !why.empty()) return why;
   if (std::string why = validate(s.episode); !why.empty()) return why;
   if (s.runs < 1 || s.runs > 1000) return "runs must be in [1, 1000], got " + std::to_string(s.runs);
+  if (std::string why = validate(s.trials); !why.empty()) return why;
   return {};
 }
 
 nlohmann::json to_json(const EvolutionSettings& s) {
-  return {{"seed", std::to_string(s.seed)}, {"runs", s.runs}, {"ga", ga::to_json(s.ga)}, {"episode", to_json(s.episode)}};
+  return {{"seed", std::to_string(s.seed)}, {"runs", s.runs},           {"ga", ga::to_json(s.ga)},
+          {"episode", to_json(s.episode)},    {"trials", to_json(s.trials)}};
 }
 
 std::uint64_t parse_seed(const std::string& text, const std::string& what) {
@@ -69,6 +71,8 @@ EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& con
       base.ga = ga::ga_settings_from_json(merged);
     } else if (key == "episode") {
       apply_overrides(base.episode, value);
+    } else if (key == "trials") {
+      base.trials = apply_trials(base.trials, value);
     } else {
       throw std::invalid_argument("unknown config field '" + key + "'");
     }
@@ -301,38 +305,77 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
     std::size_t k;  ///< offspring number
     long long index;
     std::uint64_t seed;  ///< the individual's seed, derived from (run seed, index), logged for replay
+    std::size_t first_job = 0;  ///< its trials are jobs [first_job, first_job + trials.size())
+    std::vector<Trial> trials;  ///< empty: the paper's single evaluation on the episode settings
   };
+  const bool single = is_single(settings_.trials);
   std::vector<EvaluationJob> jobs;
   std::vector<Slot> slots;
   for (std::size_t r = 0; r < run_ids.size(); ++r) {
     const ga::SteadyStateGa& run = runs_[run_ids[r]];
     for (std::size_t k = 0; k < genomes[r].size(); ++k) {
       const long long index = run.evaluations() + static_cast<long long>(k);
-      jobs.push_back({genomes[r][k], &settings_.episode});
-      slots.push_back({r, k, index, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index))});
+      Slot slot{r, k, index, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index)), 0, {}};
+      if (!single) slot.trials = make_trials(settings_.episode, settings_.trials, slot.seed);
+      slots.push_back(std::move(slot));
     }
+  }
+  // The jobs point at the trials' settings: fill them once the slots no longer move.
+  for (const Slot& slot : slots) {
+    if (single) {
+      jobs.push_back({genomes[slot.r][slot.k], &settings_.episode});
+    } else {
+      for (const Trial& trial : slot.trials) jobs.push_back({genomes[slot.r][slot.k], &trial.episode});
+    }
+  }
+  for (std::size_t j = 0, next = 0; j < slots.size(); ++j) {
+    slots[j].first_job = next;
+    next += single ? 1 : slots[j].trials.size();
   }
   const std::vector<EvaluationOutcome> outcomes = pool_.evaluate(jobs);
   evaluations_this_process_ += static_cast<long long>(jobs.size());
   fitness.assign(run_ids.size(), {});
   for (std::size_t r = 0; r < run_ids.size(); ++r) fitness[r].resize(genomes[r].size());
   // Written in run and offspring order, whatever order the threads finished in.
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    const Slot& slot = slots[j];
+  for (const Slot& slot : slots) {
     const int run_id = run_ids[slot.r];
-    const EvaluationOutcome& o = outcomes[j];
-    fitness[slot.r][slot.k] = o.result.fitness.total;
+    EpisodeResult result;
+    double wall_ms = 0;
+    nlohmann::json trial_events = nlohmann::json::array();
+    if (single) {
+      result = outcomes[slot.first_job].result;
+      wall_ms = outcomes[slot.first_job].wall_ms;
+    } else {
+      std::vector<EpisodeResult> results;
+      for (std::size_t t = 0; t < slot.trials.size(); ++t) {
+        const EvaluationOutcome& o = outcomes[slot.first_job + t];
+        results.push_back(o.result);
+        wall_ms += o.wall_ms;
+        nlohmann::json trial = {{"trial", t}, {"seed", std::to_string(slot.trials[t].seed)},
+                                {"conditions", slot.trials[t].conditions}};
+        trial.update(result_fields(o.result));
+        trial.erase("genome");
+        trial["wall_ms"] = o.wall_ms;
+        trial_events.push_back(std::move(trial));
+      }
+      result = aggregate(results, settings_.trials.aggregate);
+    }
+    fitness[slot.r][slot.k] = result.fitness.total;
     nlohmann::json event = {{"event", "evaluation"},
                             {"run_id", run_id},
                             {"generation", runs_[run_id].initialised() ? runs_[run_id].generation() + 1 : 0},
                             {"index", slot.index},
                             {"seed", std::to_string(slot.seed)}};
-    event.update(result_fields(o.result));
-    event["genome"] = jobs[j].genome;
-    event["wall_ms"] = o.wall_ms;
+    event.update(result_fields(result));
+    event["genome"] = genomes[slot.r][slot.k];
+    if (!single) {
+      event["aggregate"] = to_string(settings_.trials.aggregate);
+      event["trials"] = std::move(trial_events);
+    }
+    event["wall_ms"] = wall_ms;
     details_[run_id][slot.index] = {{"fitness", event["fitness"]},
-                                         {"distance_m", o.result.distance_m},
-                                         {"fell", o.result.fell}};
+                                    {"distance_m", result.distance_m},
+                                    {"fell", result.fell}};
     events_.write(event);
   }
 }

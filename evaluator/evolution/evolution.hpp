@@ -14,6 +14,7 @@
 
 #include "evaluator/episode/episode.hpp"
 #include "evaluator/evolution/events.hpp"
+#include "evaluator/evolution/trials.hpp"
 #include "evaluator/pool/pool.hpp"
 #include "ga/ssga.hpp"
 
@@ -24,11 +25,12 @@ struct EvolutionSettings {
   EpisodeSettings episode;     ///< 9 s episodes, ε = 0.3, 0.3, 0.7; its `genes` make the walking problem
   std::uint64_t seed = 1;      ///< run r uses seed + r
   int runs = 1;
+  TrialSettings trials;        ///< episodes per evaluation and what they draw (trials.hpp); 1, none: the paper's
 };
 
 std::string validate(const EvolutionSettings& settings);
 nlohmann::json to_json(const EvolutionSettings& settings);
-/// A config file: {"seed": .., "runs": .., "ga": {...}, "episode": {...}}; unknown fields
+/// A config file: {"seed": .., "runs": .., "ga": {...}, "episode": {...}, "trials": {...}}; unknown fields
 /// are rejected. Applied on top of `base`.
 EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config);
 

@@ -80,7 +80,7 @@ TEST_CASE("events follow the documented shape: run, evaluations, generations, do
 TEST_CASE("every event has exactly the fields docs/events.md documents") {
   const Dir dir("eros_evolution_test");
   // Parse the doc's tables: "### kind" then rows "| field | type | meaning |".
-  std::map<std::string, std::set<std::string>> documented;
+  std::map<std::string, std::set<std::string>> documented, optional;
   std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
   REQUIRE(doc);
   std::string line, kind;
@@ -88,26 +88,38 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
     if (line.rfind("### ", 0) == 0) kind = line.substr(4);
     else if (!kind.empty() && line.rfind("| ", 0) == 0) {
       const std::string field = line.substr(2, line.find(" |", 2) - 2);
-      if (field != "field" && field.find("---") == std::string::npos) documented[kind].insert(field);
+      if (field != "field" && field.find("---") == std::string::npos) {
+        documented[kind].insert(field);
+        if (line.find("(only with trials)") != std::string::npos) optional[kind].insert(field);
+      }
     }
   }
   REQUIRE(documented.size() == 4);
-  const std::string path = dir.file("fields.jsonl");
-  {
-    evaluator::EvaluationPool pool(eros_model(), 2);
-    evaluator::Evolution evolution(eros_model(), pool, small(), path);
-    evolution.run();
+  REQUIRE(optional["evaluation"] == std::set<std::string>{"aggregate", "trials"});
+  for (const bool with_trials : {false, true}) {
+    INFO("with trials: " << with_trials);
+    const std::string path = dir.file(with_trials ? "trials.jsonl" : "fields.jsonl");
+    auto settings = small();
+    if (with_trials) settings.trials.count = 2;
+    {
+      evaluator::EvaluationPool pool(eros_model(), 2);
+      evaluator::Evolution evolution(eros_model(), pool, settings, path);
+      evolution.run();
+    }
+    std::map<std::string, int> seen;
+    for (const auto& e : read_events(path, false)) {
+      const std::string kind = e["event"];
+      INFO(kind);
+      std::set<std::string> keys;
+      for (const auto& [key, value] : e.items()) keys.insert(key);
+      std::set<std::string> expected = documented[kind];
+      if (!with_trials)
+        for (const auto& field : optional[kind]) expected.erase(field);
+      CHECK(keys == expected);
+      ++seen[kind];
+    }
+    CHECK(seen.size() == 4);
   }
-  std::map<std::string, int> seen;
-  for (const auto& e : read_events(path, false)) {
-    const std::string kind = e["event"];
-    INFO(kind);
-    std::set<std::string> keys;
-    for (const auto& [key, value] : e.items()) keys.insert(key);
-    CHECK(keys == documented[kind]);
-    ++seen[kind];
-  }
-  CHECK(seen.size() == 4);
 }
 
 TEST_CASE("same seed, one or two threads: identical events apart from timing") {

@@ -1,0 +1,163 @@
+// Multi-trial fitness: the trials' conditions come from their seeds alone, the aggregate is
+// the documented one, and an evolution on trials is as reproducible as one without.
+
+#include "evaluator/evolution/trials.hpp"
+
+#include <atomic>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+
+#include "evaluator/evolution/evolution.hpp"
+#include "tests/test_support.hpp"
+
+using namespace eros;
+using evaluator::TrialSettings;
+
+namespace {
+
+evaluator::EpisodeResult result(double total, bool fell = false, double distance = 1.0) {
+  evaluator::EpisodeResult r;
+  r.fitness.total = total;
+  r.fitness.tilt_pitch = total / 10;
+  r.fell = fell;
+  if (fell) r.fall_time_s = 10 * total;
+  r.distance_m = distance;
+  return r;
+}
+
+TrialSettings varied(int count) {
+  TrialSettings t;
+  t.count = count;
+  t.terrain_seed = true;
+  t.roughness_m = evaluator::DrawRange{0.001, 0.003};
+  return t;
+}
+
+std::vector<nlohmann::json> read_events(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    nlohmann::json e = evaluator::without_timing(nlohmann::json::parse(line));
+    if (e.contains("trials"))
+      for (auto& t : e["trials"]) t.erase("wall_ms");
+    out.push_back(e);
+  }
+  return out;
+}
+
+evaluator::EvolutionSettings small_on_trials() {
+  evaluator::EvolutionSettings s;
+  s.ga.population = 4;
+  s.ga.generations = 3;
+  s.ga.offspring = 2;
+  s.episode.seconds = 0.4;
+  s.seed = 5;
+  s.trials = varied(3);
+  s.trials.aggregate = TrialSettings::Aggregate::worst;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("trials: the default is the paper's single evaluation; settings round-trip; bad ones are named") {
+  CHECK(evaluator::is_single(TrialSettings{}));
+  CHECK_FALSE(evaluator::is_single(varied(1)));
+  const TrialSettings t = evaluator::apply_trials(TrialSettings{}, evaluator::to_json(varied(6)));
+  CHECK(evaluator::to_json(t) == evaluator::to_json(varied(6)));
+  CHECK(t.roughness_m->max == 0.003);
+  using nlohmann::json;
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"count", 0}}), Catch::Contains("trials.count"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"count", 2.5}}), Catch::Contains("trials.count"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"aggregate", "median"}}), Catch::Contains("trials.aggregate"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"roughness_m", {0.003, 0.001}}}), Catch::Contains("trials.roughness_m"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"ground_friction", "1"}}), Catch::Contains("trials.ground_friction"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"sls_seed", 1}}), Catch::Contains("trials.sls_seed"));
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, json{{"pushes", true}}), Catch::Contains("unknown field 'trials.pushes'"));
+}
+
+TEST_CASE("trials: conditions come from the trial's seed, within their ranges, each draw independent of the others") {
+  const evaluator::EpisodeSettings base;
+  const auto a = evaluator::make_trials(base, varied(8), 42), b = evaluator::make_trials(base, varied(8), 42);
+  REQUIRE(a.size() == 8);
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    CHECK(a[t].seed == b[t].seed);
+    CHECK(a[t].conditions == b[t].conditions);
+    CHECK(a[t].episode.terrain.roughness_m >= 0.001);
+    CHECK(a[t].episode.terrain.roughness_m <= 0.003);
+    CHECK(a[t].conditions.size() == 2);  // terrain.seed and terrain.roughness_m, nothing else
+    CHECK(a[t].episode.world.ground_friction == base.world.ground_friction);
+    if (t > 0) CHECK(a[t].episode.terrain.seed != a[0].episode.terrain.seed);
+  }
+  CHECK(evaluator::make_trials(base, varied(8), 43)[0].seed != a[0].seed);
+  // Drawing the friction too leaves every other draw as it was.
+  TrialSettings more = varied(8);
+  more.ground_friction = evaluator::DrawRange{0.8, 1.2};
+  const auto c = evaluator::make_trials(base, more, 42);
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    CHECK(c[t].episode.terrain.seed == a[t].episode.terrain.seed);
+    CHECK(c[t].episode.terrain.roughness_m == a[t].episode.terrain.roughness_m);
+    CHECK(c[t].episode.world.ground_friction >= 0.8);
+    CHECK(c[t].episode.world.ground_friction < 1.2);
+  }
+}
+
+TEST_CASE("trials: mean, worst, and the mean of the worst quarter (fitness is minimised)") {
+  const std::vector<evaluator::EpisodeResult> five = {result(0.2), result(0.5, true), result(0.3), result(0.9, true),
+                                                     result(0.1)};
+  const auto mean = evaluator::aggregate(five, TrialSettings::Aggregate::mean);
+  CHECK(mean.fitness.total == Approx(0.4));
+  CHECK(mean.fitness.tilt_pitch == Approx(0.04));
+  CHECK(mean.fell);
+  CHECK(*mean.fall_time_s == Approx(5.0));  // the earliest fall
+  const auto worst = evaluator::aggregate(five, TrialSettings::Aggregate::worst);
+  CHECK(worst.fitness.total == 0.9);
+  CHECK(*worst.fall_time_s == 9.0);
+  const auto quarter = evaluator::aggregate(five, TrialSettings::Aggregate::worst_quarter);  // ⌈5/4⌉ = 2: 0.9, 0.5
+  CHECK(quarter.fitness.total == Approx(0.7));
+  const auto upright = evaluator::aggregate({result(0.2), result(0.1)}, TrialSettings::Aggregate::worst);
+  CHECK_FALSE(upright.fell);
+  CHECK(upright.valid);
+  auto broken = five;
+  broken[4].valid = false;
+  broken[4].reason = "simulation diverged";
+  const auto invalid = evaluator::aggregate(broken, TrialSettings::Aggregate::worst);
+  CHECK_FALSE(invalid.valid);
+  CHECK(invalid.reason == "simulation diverged");
+}
+
+TEST_CASE("trials: an evolution on trials is the same on one thread or two, and resumes to the unbroken run") {
+  const eros::test::TempDir dir("eros_trials_test");
+  std::vector<nlohmann::json> reference;
+  for (const int threads : {1, 2}) {
+    evaluator::EvaluationPool pool(eros::test::eros_model(), threads);
+    const std::string path = dir.file("t" + std::to_string(threads) + ".jsonl");
+    evaluator::Evolution evolution(eros::test::eros_model(), pool, small_on_trials(), path);
+    REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+    if (threads == 1) reference = read_events(path);
+    else CHECK(read_events(path) == reference);
+    CHECK(pool.evaluations_done() == 3u * (4 + 3 * 2));  // K episodes per individual
+  }
+  const auto& first = reference.at(1);
+  REQUIRE(first["event"] == "evaluation");
+  CHECK(first["aggregate"] == "worst");
+  REQUIRE(first["trials"].size() == 3);
+  double worst = 0;
+  for (const auto& t : first["trials"]) worst = std::max(worst, t["fitness"]["total"].get<double>());
+  CHECK(first["fitness"]["total"] == worst);
+  CHECK(first["trials"][0]["conditions"].contains("terrain.seed"));
+
+  const std::string path = dir.file("broken.jsonl");
+  evaluator::EvaluationPool pool(eros::test::eros_model(), 2);
+  std::atomic<bool> stop{false};
+  {
+    evaluator::Evolution evolution(eros::test::eros_model(), pool, small_on_trials(), path);
+    int generations = 0;
+    CHECK(evolution.run(&stop, [&](const evaluator::EvolutionProgress&) { stop = ++generations == 2; }) ==
+          evaluator::EvolutionStatus::interrupted);
+  }
+  evaluator::Evolution resumed = evaluator::Evolution::resume(eros::test::eros_model(), pool, path);
+  CHECK(resumed.run() == evaluator::EvolutionStatus::finished);
+  CHECK(read_events(path) == reference);
+}
