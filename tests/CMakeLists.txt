@@ -95,10 +95,11 @@ if(EROS_PYTHON)
   set_tests_properties(full_disk_check PROPERTIES LABELS e2e SKIP_RETURN_CODE 77)
   # The pool on Open MPI under mpirun; skipped without mpirun or the MPI module.
   add_test(NAME mpi_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/mpi_check.py $<TARGET_FILE:eros>)
-  set_tests_properties(mpi_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # Alone (RUN_SERIAL): they time real processes and daemons, which other tests would starve.
+  set_tests_properties(mpi_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
   # The Slurm examples run as Slurm would run them (mpirun for srun), without a cluster.
   add_test(NAME slurm_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/slurm_check.py $<TARGET_FILE:eros>)
-  set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 900)
+  set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
   set_tests_properties(eroslib_check scripts_check PROPERTIES LABELS "e2e;slow")
 endif()

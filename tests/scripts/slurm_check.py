@@ -165,8 +165,18 @@ def free_port():
         return s.getsockname()[1]
 
 
-def wait_until(condition, seconds, what):
-    checklib.wait_for(condition, seconds, what, lambda why: fail(f"real Slurm: {why}"), poll_s=0.2)
+def wait_until(condition, seconds, what, cluster=None, job=None):
+    def why_not(why):
+        # What Slurm thought of it, and the controller's last words: enough to see the cause.
+        detail = ""
+        if cluster is not None:
+            if job is not None:
+                detail += "\n" + cluster.run(["scontrol", "show", "job", str(job)]).stdout
+            log = os.path.join(cluster.folder, "slurmctld.log")
+            if os.path.exists(log):
+                detail += "\nslurmctld.log ends:\n" + "".join(open(log).readlines()[-25:])
+        fail(f"real Slurm: {why}{detail}")
+    checklib.wait_for(condition, seconds, what, why_not, poll_s=0.2)
 
 
 class Cluster:
@@ -211,7 +221,7 @@ class Cluster:
         """Skips the requeue delay (Slurm holds a requeued job back for a while); the update is
         refused while the job is still being requeued, so it is repeated until the job runs."""
         shown = self.job(job) or {}
-        if shown.get("JobState") == "PENDING":
+        if shown.get("JobState") not in {"RUNNING", "COMPLETING"} | ENDED:
             self.run(["scontrol", "update", f"jobid={job}", "StartTime=now"])
         return shown.get("JobState") in {"RUNNING", "COMPLETING"} | ENDED
 
@@ -249,14 +259,15 @@ def check_real_slurm(eros, work):
         if job.returncode != 0:
             fail(f"real Slurm: sbatch evolve.sbatch: {job.stderr}")
         job_id = job.stdout.strip().split(";")[0]
-        wait_until(lambda: lines(out) >= 40, 120, "40 events from the Slurm job")
+        wait_until(lambda: lines(out) >= 40, 300, "40 events from the Slurm job", cluster, job_id)
         cluster.run(["scancel", "--signal=USR1", "--batch", job_id])  # as --signal=B:USR1@300 does
-        wait_until(lambda: (cluster.job(job_id) or {}).get("Restarts") == "1", 120, "a requeue")
+        wait_until(lambda: (cluster.job(job_id) or {}).get("Restarts") == "1", 300, "a requeue", cluster, job_id)
         # Judged by the job's own log: while it is requeued, Slurm may show the first run's end
         # state (FAILED, exit 130) for a moment with Restarts=1 already counted.
-        wait_until(lambda: cluster.start_now(job_id) and resumed_run(log), 120, "the requeued job to start")
+        wait_until(lambda: cluster.start_now(job_id) and resumed_run(log), 300, "the requeued job to start", cluster,
+                   job_id)
         wait_until(lambda: any(" exit " in line for line in resumed_run(log)) and cluster.ended(job_id, restarts=1),
-                   300, "the requeued job to end")
+                   300, "the requeued job to end", cluster, job_id)
         text = open(log).read()
         if "requeued" not in text or [line for line in resumed_run(log) if " exit " in line] != [
                 line for line in resumed_run(log) if line.endswith(" exit 0")]:
@@ -274,7 +285,7 @@ def check_real_slurm(eros, work):
         if submitted.returncode != 0:
             fail(f"real Slurm: submit_sweep.sh: {submitted.stderr}")
         summary_job = submitted.stdout.split()[-1]
-        wait_until(lambda: cluster.ended(summary_job), 300, "the sweep's summary job")
+        wait_until(lambda: cluster.ended(summary_job), 300, "the sweep's summary job", cluster, summary_job)
         if cluster.job(summary_job)["JobState"] != "COMPLETED":
             fail(f"real Slurm: the summary job ended {cluster.job(summary_job)['JobState']}")
         rows = open(os.path.join(sweep_out, "summary.csv")).read()
