@@ -321,16 +321,13 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
     }
   }
   // The jobs point at the trials' settings: fill them once the slots no longer move.
-  for (const Slot& slot : slots) {
+  for (Slot& slot : slots) {
+    slot.first_job = jobs.size();
     if (single) {
       jobs.push_back({genomes[slot.r][slot.k], &settings_.episode});
     } else {
       for (const Trial& trial : slot.trials) jobs.push_back({genomes[slot.r][slot.k], &trial.episode});
     }
-  }
-  for (std::size_t j = 0, next = 0; j < slots.size(); ++j) {
-    slots[j].first_job = next;
-    next += single ? 1 : slots[j].trials.size();
   }
   const std::vector<EvaluationOutcome> outcomes = pool_.evaluate(jobs);
   evaluations_this_process_ += static_cast<long long>(jobs.size());
