@@ -8,6 +8,7 @@
 
 #include "cli/common.hpp"
 #include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/genome_settings.hpp"
 #include "evaluator/episode/result_json.hpp"
 #include "evaluator/episode/trace.hpp"
 #include "evaluator/episode/settings_json.hpp"
@@ -15,7 +16,8 @@
 namespace eros::cli {
 namespace {
 
-std::vector<double> parse_genome(const std::string& text) {
+// `names`: the problem's genes, to name a bad item.
+std::vector<double> parse_genome(const std::string& text, const std::vector<std::string>& names) {
   std::vector<double> genes;
   std::size_t start = 0;
   for (;;) {  // every item between commas, the empty ones too ("1,,2", "1,2,")
@@ -24,7 +26,9 @@ std::vector<double> parse_genome(const std::string& text) {
     char* end = nullptr;
     const double value = std::strtod(item.c_str(), &end);
     if (item.empty() || end != item.c_str() + item.size())
-      throw UsageError("--genome: gene S" + std::to_string(genes.size() + 1) + " ('" + item + "') is not a number");
+      throw UsageError("--genome: gene " +
+                       (genes.size() < names.size() ? names[genes.size()] : "number " + std::to_string(genes.size() + 1)) +
+                       " ('" + item + "') is not a number");
     genes.push_back(value);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -37,7 +41,8 @@ std::vector<double> parse_genome(const std::string& text) {
 int eval_command(int argc, char** argv) {
   cxxopts::Options options("eros eval", "Run one walking episode and print one JSON line");
   options.add_options()
-      ("genome", "S1..S7, comma-separated (default: the project's default walking genome)", cxxopts::value<std::string>())
+      ("genome", "S1..S7 and any extra genes of genes.extra, comma-separated (default: the project's default "
+       "walking genome, extra genes at their settings' values)", cxxopts::value<std::string>())
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
       ("sls", "Stability learning system: on or off (default off; docs/sls.md)", cxxopts::value<std::string>())
       ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
@@ -73,12 +78,17 @@ int eval_command(int argc, char** argv) {
   if (args.count("sls")) settings.sls.enabled = on_off_option(args, "sls");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
-  const evaluator::EpisodeModel episode(model, settings);
-  evaluator::Genome genome = evaluator::WalkingProblem::default_genome();
+  // The genome's extra genes (genes.extra), if any, are settings: the episode is built from them.
+  evaluator::Genome genome = evaluator::default_genome(settings);
   if (args.count("genome")) {
-    genome = parse_genome(string_option(args, "genome"));
-    if (const std::string why = episode.problem().check(genome); !why.empty()) throw UsageError("--genome: " + why);
+    const evaluator::WalkingProblem problem(settings.genes);
+    genome = parse_genome(string_option(args, "genome"), problem.names());
+    if (const std::string why = problem.check(genome); !why.empty())
+      throw UsageError("--genome: " + why);
   }
+  const evaluator::EpisodeSettings genome_settings = evaluator::settings_for(settings, genome);
+  if (const std::string why = evaluator::validate(genome_settings); !why.empty()) throw UsageError(why);
+  const evaluator::EpisodeModel episode(model, genome_settings);
 
   std::ofstream trace_file;
   std::optional<evaluator::TraceWriter> trace_writer;

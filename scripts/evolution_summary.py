@@ -31,6 +31,7 @@ def main():
         if e["event"] == "run":
             r["seed"] = e["seed"]
             r["seconds"] = e.get("settings", {}).get("episode", {}).get("seconds")
+            r["genes"] = [g["name"] for g in e.get("genes", [])] or [f"S{i}" for i in range(1, 8)]
         elif e["event"] == "evaluation":
             r["evaluations"][e["index"]] = e
         elif e["event"] == "generation":
@@ -57,7 +58,9 @@ def main():
             json.dump(summary, f, indent=1)
     lengths = sorted({f"{s['episode_seconds']:g} s" for s in summary if s["episode_seconds"] is not None})
     episode = " or ".join(lengths) if lengths else "the episode"
-    print(f"| seed | generations | best genome (S1..S7) | distance in {episode} (m) | fell | drift (m) | "
+    names = runs[min(runs)].get("genes", []) if runs else []
+    span = f"{names[0]}..{names[-1]}" if names else "S1..S7"
+    print(f"| seed | generations | best genome ({span}) | distance in {episode} (m) | fell | drift (m) | "
           "fitness gen 0 → end | 90 % of drop by gen |")
     print("|---|---|---|---|---|---|---|---|")
     for s in summary:

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Fig. 8 from `eros evolve` events: the best individual's total fitness per generation
-with its stability part (ε1·σ̄_pitch + ε2·σ̄_roll) and speed part (ε3·v̄′), for one run, or
+with its stability part (ε1·σ̄_pitch + ε2·σ̄_roll) and speed part (ε3·v̄′), and the
+population's mean fitness (what the population learned, not only its best), for one run, or
 the mean and spread (min–max band) over several runs (every run in every file given).
+Below, the best individual's genes per generation, each as its place in its own range
+(0: its min, 1: its max), named as the run event names them (S1..S7, then extra genes).
 With --follow it re-reads growing files and refreshes the PNG until interrupted, for
 overnight runs.
 
@@ -18,8 +21,17 @@ import eroslib  # noqa: E402
 plt = eroslib.pyplot()
 
 
+def gene_list(run_event):
+    """[(name, min, max)] of a run: its `genes`, or S1..S7 in the episode's range for older files."""
+    if "genes" in run_event:
+        return [(g["name"], g["min"], g["max"]) for g in run_event["genes"]]
+    r = run_event["settings"]["episode"]["genes"]
+    return [(f"S{i}", r["min"], r["max"]) for i in range(1, 8)]
+
+
 def read_runs(paths):
-    """{(path, run_id): {"eps": (e1, e2, e3), "generations": {g: best_fitness}}}; partial last lines are skipped."""
+    """{(path, run_id): {"eps": (e1, e2, e3), "genes": [(name, lo, hi)], "generations": {g: generation event}}};
+    partial last lines are skipped."""
     runs = {}
     for path in paths:
         try:
@@ -32,20 +44,34 @@ def read_runs(paths):
             key = (path, event.get("run_id", 0))
             if event.get("event") == "run":
                 f = event["settings"]["episode"]["fitness"]
-                runs[key] = {"eps": (f["epsilon_pitch"], f["epsilon_roll"], f["epsilon_velocity"]), "generations": {}}
+                runs[key] = {"eps": (f["epsilon_pitch"], f["epsilon_roll"], f["epsilon_velocity"]),
+                             "genes": gene_list(event), "generations": {}}
             elif event.get("event") == "generation" and key in runs:
-                runs[key]["generations"][event["generation"]] = event["best_fitness"]
+                runs[key]["generations"][event["generation"]] = event
     return {k: v for k, v in runs.items() if v["generations"]}
 
 
 def parts(run):
     e1, e2, e3 = run["eps"]
     gens = sorted(run["generations"])
-    best = [run["generations"][g] for g in gens]
+    best = [run["generations"][g]["best_fitness"] for g in gens]
     total = [b["total"] for b in best]
     stability = [e1 * b["tilt_pitch"] + e2 * b["tilt_roll"] for b in best]
     speed = [e3 * b["velocity_shortfall"] for b in best]
-    return gens, total, stability, speed
+    population_mean = [run["generations"][g]["mean_fitness"] for g in gens]
+    return gens, total, stability, speed, population_mean
+
+
+def draw_genes(ax, run):
+    """The best's genes per generation, each scaled to its range."""
+    gens = sorted(run["generations"])
+    for i, (name, lo, hi) in enumerate(run["genes"]):
+        ax.plot(gens, [(run["generations"][g]["best_genome"][i] - lo) / (hi - lo) for g in gens], label=name, lw=1.2)
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_xlabel("generation")
+    ax.set_ylabel("best's gene in its range")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=min(5, len(run["genes"])), loc="upper center", bbox_to_anchor=(0.5, -0.25))
 
 
 def plot(paths, out):
@@ -53,29 +79,34 @@ def plot(paths, out):
     if not runs:
         print("plot_fitness: no generation events yet", file=sys.stderr)
         return False
-    fig, ax = plt.subplots(figsize=(8, 5))
-    colours = {"total": "k", "stability": "tab:blue", "speed": "tab:red"}
-    labels = {"total": "total fitness f", "stability": "stability ε1·σ̄pitch + ε2·σ̄roll", "speed": "speed ε3·v̄′"}
+    fig, (ax, gene_ax) = plt.subplots(2, 1, figsize=(8, 8), gridspec_kw={"height_ratios": [3, 2]})
+    colours = {"total": "k", "stability": "tab:blue", "speed": "tab:red", "population": "tab:gray"}
+    labels = {"total": "total fitness f", "stability": "stability ε1·σ̄pitch + ε2·σ̄roll", "speed": "speed ε3·v̄′",
+              "population": "population's mean f"}
     series = [parts(r) for r in runs.values()]
     if len(series) == 1:
-        gens, total, stability, speed = series[0]
-        for name, values in (("total", total), ("stability", stability), ("speed", speed)):
-            ax.plot(gens, values, color=colours[name], label=labels[name])
+        gens, total, stability, speed, population = series[0]
+        for name, values in (("total", total), ("stability", stability), ("speed", speed), ("population", population)):
+            ax.plot(gens, values, color=colours[name], label=labels[name], ls="--" if name == "population" else "-")
         title = "best individual per generation"
     else:
         common = min(len(s[0]) for s in series)
         gens = series[0][0][:common]
-        for k, name in ((1, "total"), (2, "stability"), (3, "speed")):
+        for k, name in ((1, "total"), (2, "stability"), (3, "speed"), (4, "population")):
             columns = list(zip(*[s[k][:common] for s in series]))
             mean = [sum(c) / len(c) for c in columns]
-            ax.plot(gens, mean, color=colours[name], label=labels[name] + " (mean)")
+            ax.plot(gens, mean, color=colours[name], label=labels[name] + " (mean over runs)",
+                    ls="--" if name == "population" else "-")
             ax.fill_between(gens, [min(c) for c in columns], [max(c) for c in columns], color=colours[name], alpha=0.15)
         title = f"best individual per generation, mean and range over {len(series)} runs"
     ax.set_xlabel("generation")
     ax.set_ylabel("fitness (lower is better)")
     ax.set_title(f"Fitness over the evolution (cf. Fig. 8): {title}", fontsize=10)
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
+    first = next(iter(runs.values()))
+    draw_genes(gene_ax, first)
+    gene_ax.set_title("genes of the best individual" + (" (first run)" if len(runs) > 1 else ""), fontsize=9)
     fig.tight_layout()
     tmp = out + ".tmp.png"
     fig.savefig(tmp, dpi=90)

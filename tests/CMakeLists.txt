@@ -12,6 +12,7 @@ add_executable(eros_tests
   rnn/elman_test.cpp
   ga/ssga_test.cpp
   evaluator/episode/problem_test.cpp
+  evaluator/episode/genome_settings_test.cpp
   evaluator/episode/fitness_test.cpp
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp
@@ -23,6 +24,7 @@ add_executable(eros_tests
   evaluator/pool/pool_test.cpp
   evaluator/evolution/evolution_test.cpp
   evaluator/evolution/trials_test.cpp
+  evaluator/evolution/extra_genes_test.cpp
   evaluator/evolution/checkpoint_test.cpp
   evaluator/server/protocol_test.cpp
   evaluator/server/server_test.cpp
@@ -87,6 +89,10 @@ if(EROS_PYTHON)
                    --roughness 0,0.005 --seeds 2 --jobs 2)
   set_tests_properties(terrain_survey_small PROPERTIES LABELS e2e
                        PASS_REGULAR_EXPRESSION "\\| 0 \\| 0 \\| 1 \\| 1 \\| 2\\.[0-9]+ \\|.*\\| 5 \\| 0 \\| 2 \\| 0 \\|")
+  # The robustness battery on one seed of 2 s episodes: its cells, files and bad genome files.
+  add_test(NAME battery_small
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/battery_check.py $<TARGET_FILE:eros>)
+  set_tests_properties(battery_small PROPERTIES LABELS "e2e;slow")
   add_test(NAME eroslib_check
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/eroslib_check.py $<TARGET_FILE:eros>)
   # A real full disk (a small tmpfs in a private mount namespace); skipped where none can be made.

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "evaluator/episode/genome_settings.hpp"
+
 namespace eros::evaluator {
 namespace {
 
@@ -44,6 +46,7 @@ std::string validate(const EpisodeSettings& s) {
   if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
   if (std::string why = validate(s.sls); !why.empty()) return why;
   if (std::string why = validate(s.disturbance); !why.empty()) return why;
+  if (std::string why = validate_extra_genes(s); !why.empty()) return why;
   return {};
 }
 
@@ -51,6 +54,7 @@ EpisodeModel::EpisodeModel(const robot_model::RobotModel& robot, const EpisodeSe
     : robot_(robot),
       settings_(checked(settings)),
       problem_(settings_.genes),
+      extra_gene_values_(evaluator::extra_gene_values(settings_)),
       network_(cpg::MatsuokaNetwork::eros(settings_.walking.oscillator)),
       controller_(robot, settings_.walking),
       pushes_(push_schedule(settings_.disturbance, settings_.seconds)),
@@ -58,8 +62,26 @@ EpisodeModel::EpisodeModel(const robot_model::RobotModel& robot, const EpisodeSe
       tick_s_(settings_.world.time_step_s * settings_.physics_steps_per_control_tick),
       ticks_(std::llround(settings_.seconds / tick_s_)) {}
 
+namespace {
+
+// An episode model is built from its genome's settings (settings_for): a genome whose extra
+// genes it does not carry would run with other values than the ones it reports.
+const Genome& fitting(const EpisodeModel& model, const Genome& genome) {
+  const WalkingProblem& problem = model.problem();
+  if (const std::string why = problem.check(genome); !why.empty()) throw std::invalid_argument(why);
+  for (std::size_t i = 0; i < problem.extra().size(); ++i)
+    if (genome[cpg::kWeightGroups + i] != model.extra_gene_values()[i])
+      throw std::invalid_argument("gene " + problem.names()[cpg::kWeightGroups + i] + " = " +
+                                  nlohmann::json(genome[cpg::kWeightGroups + i]).dump() +
+                                  ", but the episode was built with " + nlohmann::json(model.extra_gene_values()[i]).dump() +
+                                  " (build it from settings_for(settings, genome))");
+  return genome;
+}
+
+}  // namespace
+
 EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
-    : genome(genome),
+    : genome(fitting(model, genome)),
       world(model.settings().world, model.terrain()),
       robot(world, model.robot(), model.settings().servos, initial_placement(model)),
       cpg(model.network(), model.problem().synapse_weights(genome)),
@@ -163,7 +185,7 @@ EpisodeResult run_episode(const EpisodeModel& model, const Genome& genome, const
 }
 
 EpisodeResult run_episode(const robot_model::RobotModel& robot, const Genome& genome, const EpisodeSettings& settings) {
-  return run_episode(EpisodeModel(robot, settings), genome);
+  return run_episode(EpisodeModel(robot, settings_for(settings, genome)), genome);
 }
 
 cpg::CpgOscillation check_cpg(const EpisodeModel& model, const Genome& genome) {

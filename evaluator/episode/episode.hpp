@@ -85,6 +85,8 @@ class EpisodeModel {
   const robot_model::RobotModel& robot() const { return robot_; }
   const EpisodeSettings& settings() const { return settings_; }
   const WalkingProblem& problem() const { return problem_; }
+  /// What the settings hold at the extra genes' paths: a genome's extra genes must equal them.
+  const std::vector<double>& extra_gene_values() const { return extra_gene_values_; }
   const cpg::MatsuokaNetwork& network() const { return network_; }
   const cpg::WalkingController& controller() const { return controller_; }
   const std::vector<Push>& pushes() const { return pushes_; }
@@ -98,6 +100,7 @@ class EpisodeModel {
   const robot_model::RobotModel& robot_;
   EpisodeSettings settings_;
   WalkingProblem problem_;
+  std::vector<double> extra_gene_values_;
   cpg::MatsuokaNetwork network_;
   cpg::WalkingController controller_;
   std::vector<Push> pushes_;
@@ -109,7 +112,8 @@ class EpisodeModel {
 /// Everything that changes while one episode runs. Constructed at t = 0: the robot placed
 /// in the controller's initial posture, sensors read once. Not copyable (it owns a world).
 struct EpisodeData {
-  /// Throws std::invalid_argument when the genome does not fit the model's problem.
+  /// Throws std::invalid_argument when the genome does not fit the model's problem, or
+  /// its extra genes are not the values the model was built with (genome_settings.hpp).
   EpisodeData(const EpisodeModel& model, const Genome& genome);
   EpisodeData(const EpisodeData&) = delete;
   EpisodeData& operator=(const EpisodeData&) = delete;
@@ -161,7 +165,8 @@ using TraceSink = std::function<void(const EpisodeData&)>;
 /// Runs one episode to its end. Throws std::invalid_argument on a bad genome; a diverged
 /// simulation is a result with valid = false.
 EpisodeResult run_episode(const EpisodeModel& model, const Genome& genome, const TraceSink& trace = {});
-/// The same, building the model first (throws std::invalid_argument on bad settings).
+/// The same, building the model first from settings_for(settings, genome) (throws
+/// std::invalid_argument on bad settings).
 EpisodeResult run_episode(const robot_model::RobotModel& robot, const Genome& genome, const EpisodeSettings& settings);
 
 /// The CPG alone, without the body (12 s of the network at the physics step): does this

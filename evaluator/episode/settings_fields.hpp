@@ -104,7 +104,8 @@ void fields(FallCriteria& s, V&& visit) {
 template <class V>
 void fields(GeneRange& s, V&& visit) {
   visit("min", s.min, "h_min: lower bound of every gene S1..S7");
-  visit("max", s.max, "h_max: upper bound of every gene");
+  visit("max", s.max, "h_max: upper bound of every gene S1..S7");
+  visit("extra", s.extra, "genes after S7: [{\"path\": a number setting, \"min\": .., \"max\": ..}], each sets its setting (docs/evolution.md)");
 }
 
 template <class V>

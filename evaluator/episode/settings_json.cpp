@@ -16,12 +16,18 @@ Json value_of(int v) { return v; }
 Json value_of(bool v) { return v; }
 Json value_of(robot_model::ServoSettings::Mode v) { return robot_model::to_string(v); }
 Json value_of(engine::WorldSettings::Solver v) { return engine::to_string(v); }
+Json value_of(const std::vector<ExtraGene>& genes) {
+  Json out = Json::array();
+  for (const ExtraGene& g : genes) out.push_back({{"path", g.path}, {"min", g.min}, {"max", g.max}});
+  return out;
+}
 
 const char* kind_of(double) { return "number"; }
 const char* kind_of(int) { return "integer"; }
 const char* kind_of(bool) { return "boolean"; }
 const char* kind_of(robot_model::ServoSettings::Mode) { return "text"; }
 const char* kind_of(engine::WorldSettings::Solver) { return "text"; }
+const char* kind_of(const std::vector<ExtraGene>&) { return "list"; }
 
 void assign(const std::string& path, const Json& value, double& field) {
   if (!value.is_number()) throw std::invalid_argument("settings field '" + path + "' must be a number");
@@ -50,6 +56,22 @@ void assign(const std::string& path, const Json& value, engine::WorldSettings::S
   const auto solver = value.is_string() ? engine::solver_from(value.get<std::string>()) : std::nullopt;
   if (!solver) throw std::invalid_argument("settings field '" + path + "' must be \"sequential_impulse\" or \"joint_space\"");
   field = *solver;
+}
+
+// A list of {"path": text, "min": number, "max": number}, nothing else in them.
+void assign(const std::string& path, const Json& value, std::vector<ExtraGene>& field) {
+  if (!value.is_array()) throw std::invalid_argument("settings field '" + path + "' must be a list of {path, min, max}");
+  std::vector<ExtraGene> genes;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const Json& g = value[i];
+    const std::string where = "settings field '" + path + "[" + std::to_string(i) + "]'";
+    if (!g.is_object() || g.size() != 3 || !g.contains("path") || !g.contains("min") || !g.contains("max"))
+      throw std::invalid_argument(where + " must be an object {\"path\": .., \"min\": .., \"max\": ..}, got " + g.dump());
+    if (!g["path"].is_string()) throw std::invalid_argument(where + ": path must be text");
+    if (!g["min"].is_number() || !g["max"].is_number()) throw std::invalid_argument(where + ": min and max must be numbers");
+    genes.push_back({g["path"].get<std::string>(), g["min"].get<double>(), g["max"].get<double>()});
+  }
+  field = std::move(genes);
 }
 
 // Writes every field of a registry into one JSON object.

@@ -21,7 +21,7 @@ void apply_overrides(EpisodeSettings& settings, const nlohmann::json& overrides)
 /// One line of the settings list: a field's JSON path, its kind, its default and meaning.
 struct SettingsEntry {
   std::string path;   ///< "world.time_step_s"
-  std::string kind;   ///< number, integer, boolean or text
+  std::string kind;   ///< number, integer, boolean, text or list
   std::string value;  ///< the default, as JSON
   std::string doc;
 };

@@ -20,6 +20,14 @@ double now_s() {
 }
 
 
+// The genome's genes, named, with their bounds: what every genome array of the events holds.
+nlohmann::json genes_json(const WalkingProblem& problem) {
+  nlohmann::json genes = nlohmann::json::array();
+  for (std::size_t i = 0; i < problem.dimension(); ++i)
+    genes.push_back({{"name", problem.names()[i]}, {"min", problem.bounds().lower[i]}, {"max", problem.bounds().upper[i]}});
+  return genes;
+}
+
 // Settings checked before anything is opened or written.
 const EvolutionSettings& checked(const EvolutionSettings& s) {
   if (const std::string why = validate(s); !why.empty()) throw std::invalid_argument("evolution settings: " + why);
@@ -33,6 +41,9 @@ std::string validate(const EvolutionSettings& s) {
   if (std::string why = validate(s.episode); !why.empty()) return why;
   if (s.runs < 1 || s.runs > 1000) return "runs must be in [1, 1000], got " + std::to_string(s.runs);
   if (std::string why = validate(s.trials); !why.empty()) return why;
+  for (const std::string& drawn : drawn_settings(s.trials))
+    for (const ExtraGene& gene : s.episode.genes.extra)
+      if (gene.path == drawn) return "gene '" + drawn + "' is also drawn by the trials: choose one";
   return {};
 }
 
@@ -110,6 +121,7 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
                    {"threads", pool.threads()},
                    {"host_threads", std::thread::hardware_concurrency()},
                    {"started_utc", utc_now()},
+                   {"genes", genes_json(problem_)},
                    {"settings", to_json(settings_)}});
   }
   checkpointed_bytes_ = events_.bytes();

@@ -59,6 +59,14 @@ std::string validate(const TrialSettings& s) {
   return {};
 }
 
+std::vector<std::string> drawn_settings(const TrialSettings& s) {
+  std::vector<std::string> paths;
+  if (s.roughness_m) paths.push_back("terrain.roughness_m");
+  if (s.ground_friction) paths.push_back("world.ground_friction");
+  if (s.push_force_n) paths.push_back("disturbance.push_force_n");
+  return paths;
+}
+
 bool is_single(const TrialSettings& s) {
   return s.count == 1 && !s.terrain_seed && !s.roughness_m && !s.ground_friction && !s.push_force_n &&
          !s.disturbance_seed && !s.sls_seed;

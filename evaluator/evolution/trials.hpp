@@ -37,6 +37,8 @@ std::string to_string(TrialSettings::Aggregate aggregate);
 /// Empty when usable, else what is wrong (naming the field).
 std::string validate(const TrialSettings& settings);
 /// True for the paper's evaluation: one trial, nothing drawn.
+/// The number settings the trials draw ("world.ground_friction", ...): not free for genes.
+std::vector<std::string> drawn_settings(const TrialSettings& settings);
 bool is_single(const TrialSettings& settings);
 nlohmann::json to_json(const TrialSettings& settings);
 /// Fields of `json` applied on top of `base`; unknown fields and bad values are refused

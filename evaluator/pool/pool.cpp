@@ -4,6 +4,8 @@
 #include <chrono>
 #include <exception>
 
+#include "evaluator/episode/genome_settings.hpp"
+
 namespace eros::evaluator {
 
 // One evaluate() call: its outcomes and the finished indices not yet reported.
@@ -36,7 +38,7 @@ EvaluationOutcome EvaluationPool::evaluate_one(const robot_model::RobotModel& mo
   const EpisodeSettings& settings = *job.settings;
   std::optional<EpisodeModel> episode;
   try {
-    episode.emplace(model, settings);
+    episode.emplace(model, settings_for(settings, job.genome));  // its extra genes set their settings
     out.result = run_episode(*episode, job.genome);
   } catch (const std::exception& e) {
     out.result = EpisodeResult{};

@@ -1,5 +1,8 @@
 #include "evaluator/server/protocol.hpp"
 
+#include "evaluator/episode/settings_json.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -53,6 +56,61 @@ double number_in(const nlohmann::json& value, const std::string& field, double l
   return v;
 }
 
+// The problem a request's genomes belong to: the server's, with the request's `genes`.
+WalkingProblem problem_of(const EvaluateOverrides& overrides, const WalkingProblem& server) {
+  if (!overrides.episode || !overrides.episode->contains("genes")) return server;
+  try {
+    EpisodeSettings settings;
+    settings.genes = server.range();
+    apply_overrides(settings, {{"genes", (*overrides.episode)["genes"]}});
+    return WalkingProblem(settings.genes);
+  } catch (const std::invalid_argument& e) {
+    throw Invalid{"bad_settings", std::string("settings.episode: ") + e.what()};
+  }
+}
+
+// One genome: an array of every gene in order, or an object naming every gene once. Each
+// gene the server's problem has is checked against the server's range here (a request may
+// narrow it; the server checks the rest against the request's own ranges).
+Genome parse_genome(const nlohmann::json& genome, const std::string& where, const WalkingProblem& problem,
+                    const WalkingProblem& server) {
+  const std::size_t n = problem.dimension();
+  const std::vector<std::string>& names = problem.names();
+  const std::string span = names.front() + ".." + names.back();
+  std::vector<const nlohmann::json*> values(n, nullptr);
+  if (genome.is_array()) {
+    if (genome.size() != n)
+      throw Invalid{"bad_genome", "'" + where + "' has " + std::to_string(genome.size()) + " genes; a genome has " +
+                                      std::to_string(n) + " (" + span + ")"};
+    for (std::size_t i = 0; i < n; ++i) values[i] = &genome[i];
+  } else if (genome.is_object()) {
+    for (const auto& [name, value] : genome.items()) {
+      const auto it = std::find(names.begin(), names.end(), name);
+      if (it == names.end()) throw Invalid{"bad_genome", "'" + where + "' names gene '" + name + "', not one of " + span};
+      values[static_cast<std::size_t>(it - names.begin())] = &value;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+      if (values[i] == nullptr) throw Invalid{"bad_genome", "'" + where + "' does not name gene '" + names[i] + "'"};
+  } else {
+    throw Invalid{"wrong_type", "'" + where + "' must be an array of " + std::to_string(n) +
+                                    " numbers or an object naming each gene, got " + describe(genome)};
+  }
+  Genome genes(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::string field = where + (genome.is_array() ? "[" + std::to_string(i) + "] (" + names[i] + ")" : "." + names[i]);
+    genes[i] = finite_number(*values[i], field);
+    const auto own = std::find(server.names().begin(), server.names().end(), names[i]);
+    if (own == server.names().end()) continue;
+    const std::size_t k = static_cast<std::size_t>(own - server.names().begin());
+    const double lo = server.bounds().lower[k], hi = server.bounds().upper[k];
+    if (genes[i] < lo || genes[i] > hi)
+      throw Invalid{"out_of_range", "'" + field + "' = " + number_text(genes[i]) + " is outside " +
+                                        (k < static_cast<std::size_t>(cpg::kWeightGroups) ? "[h_min, h_max]" : "its range") +
+                                        " = [" + number_text(lo) + ", " + number_text(hi) + "]"};
+  }
+  return genes;
+}
+
 EvaluateRequest parse_evaluate(const nlohmann::json& request, const RequestLimits& limits, const WalkingProblem& problem) {
   only_fields(request, {"type", "id", "schema", "genomes", "settings"}, "");
   EvaluateRequest out;
@@ -63,28 +121,6 @@ EvaluateRequest parse_evaluate(const nlohmann::json& request, const RequestLimit
   if (genomes.size() > limits.max_batch)
     throw Invalid{"batch_too_large", "'genomes' has " + std::to_string(genomes.size()) + " genomes; the limit is " +
                                          std::to_string(limits.max_batch) + " (the server's max_batch)"};
-  for (std::size_t g = 0; g < genomes.size(); ++g) {
-    const std::string where = "genomes[" + std::to_string(g) + "]";
-    const nlohmann::json& genome = genomes[g];
-    const std::size_t n = problem.dimension();
-    const std::vector<std::string>& names = problem.names();
-    const std::string span = names.front() + ".." + names.back();
-    if (!genome.is_array())
-      throw Invalid{"wrong_type", "'" + where + "' must be an array of " + std::to_string(n) + " numbers, got " + describe(genome)};
-    if (genome.size() != n)
-      throw Invalid{"bad_genome", "'" + where + "' has " + std::to_string(genome.size()) + " genes; a genome has " +
-                                      std::to_string(n) + " (" + span + ")"};
-    Genome genes(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::string field = where + "[" + std::to_string(i) + "] (" + names[i] + ")";
-      genes[i] = finite_number(genome[i], field);
-      const double lo = problem.bounds().lower[i], hi = problem.bounds().upper[i];
-      if (genes[i] < lo || genes[i] > hi)
-        throw Invalid{"out_of_range", "'" + field + "' = " + number_text(genes[i]) + " is outside [h_min, h_max] = [" +
-                                          number_text(lo) + ", " + number_text(hi) + "]"};
-    }
-    out.genomes.push_back(genes);
-  }
   if (request.contains("settings")) {
     const nlohmann::json& s = request["settings"];
     if (!s.is_object()) throw Invalid{"wrong_type", "'settings' must be an object, got " + describe(s)};
@@ -120,6 +156,10 @@ EvaluateRequest parse_evaluate(const nlohmann::json& request, const RequestLimit
       o.episode = s["episode"];
     }
   }
+  // A request's episode settings may add genes (genes.extra): its genomes are of that problem.
+  const WalkingProblem request_problem = problem_of(out.overrides, problem);
+  for (std::size_t g = 0; g < genomes.size(); ++g)
+    out.genomes.push_back(parse_genome(genomes[g], "genomes[" + std::to_string(g) + "]", request_problem, problem));
   return out;
 }
 

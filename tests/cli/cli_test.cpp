@@ -306,7 +306,7 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene", "[e2e]") {
       {R"(eval --settings '{"sls":{"enabled":1}}')", "'sls.enabled' must be true or false"},
       {R"(eval --settings '{"sls":{"learning_period_s":-1}}')", "sls.learning_period_s"},
       {R"(eval --settings '{"disturbance":{"push_count":-2}}')", "disturbance.push_count"},
-      {"eval --genome 1.5,1.5,1.5,1.5,1.5,1.5,1.5,", "S8 ('') is not a number"},  // a trailing comma
+      {"eval --genome 1.5,1.5,1.5,1.5,1.5,1.5,1.5,", "gene number 8 ('') is not a number"},  // a trailing comma
       {"eval --genome 1.5,,1.5,1.5,1.5,1.5,1.5", "S2 ('') is not a number"},
       {"eval --settings @/tmp", "'/tmp' is a directory, not a file"},
       {"eval --settings @/nonexistent.json", "'/nonexistent.json' does not exist"},

@@ -56,6 +56,7 @@ Json changed(const Json& j) {
     return out;
   }
   if (j.is_boolean()) return !j.get<bool>();
+  if (j == Json::array()) return Json::parse(R"([{"path": "walking.knee_gain", "min": 0.1, "max": 0.9}])");  // genes.extra
   if (j.is_number_integer()) return j.get<long long>() + 3;
   if (j.is_number()) return j.get<double>() * 1.5 + 0.25;
   if (j == "motor" || j == "servo") return "pd";

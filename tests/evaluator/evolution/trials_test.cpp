@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include "evaluator/evolution/evolution.hpp"
+#include "tests/evaluator/evolution/evolution_support.hpp"
 #include "tests/test_support.hpp"
 
 using namespace eros;
@@ -149,15 +150,6 @@ TEST_CASE("trials: an evolution on trials is the same on one thread or two, and 
   CHECK(first["trials"][0]["conditions"].contains("terrain.seed"));
 
   const std::string path = dir.file("broken.jsonl");
-  evaluator::EvaluationPool pool(eros::test::eros_model(), 2);
-  std::atomic<bool> stop{false};
-  {
-    evaluator::Evolution evolution(eros::test::eros_model(), pool, small_on_trials(), path);
-    int generations = 0;
-    CHECK(evolution.run(&stop, [&](const evaluator::EvolutionProgress&) { stop = ++generations == 2; }) ==
-          evaluator::EvolutionStatus::interrupted);
-  }
-  evaluator::Evolution resumed = evaluator::Evolution::resume(eros::test::eros_model(), pool, path);
-  CHECK(resumed.run() == evaluator::EvolutionStatus::finished);
+  eros::test::run_interrupted_then_resumed(small_on_trials(), path, 2);
   CHECK(read_events(path) == reference);
 }

@@ -123,3 +123,39 @@ TEST_CASE("protocol: invalid UTF-8 quoted in an error still gives a valid JSON l
   const std::string line = eros::evaluator::error_response(e).dump();
   CHECK(nlohmann::json::parse(line)["code"] == "invalid_json");
 }
+
+TEST_CASE("protocol: a genome may name its genes, and a request's extra genes lengthen it") {
+  const std::string extra =
+      R"("settings":{"episode":{"genes":{"extra":[{"path":"walking.knee_gain","min":0.2,"max":0.8}]}}})";
+  const auto parsed = eros::evaluator::parse_request(
+      R"({"type":"evaluate","id":1,"genomes":[[1,1,1,1,1,1,2,0.5],
+          {"walking.knee_gain":0.3,"S7":2.5,"S6":1,"S5":1,"S4":1,"S3":1,"S2":1.25,"S1":1}],)" + extra + "}",
+      RequestLimits{}, eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<Request>(parsed));
+  const auto& e = std::get<EvaluateRequest>(std::get<Request>(parsed).body);
+  REQUIRE(e.genomes.size() == 2);
+  CHECK(e.genomes[0] == std::vector<double>{1, 1, 1, 1, 1, 1, 2, 0.5});
+  CHECK(e.genomes[1] == std::vector<double>{1, 1.25, 1, 1, 1, 1, 2.5, 0.3});
+  // Named on the server's own genome, without extra genes.
+  const auto named = eros::evaluator::parse_request(
+      R"({"type":"evaluate","id":2,"genomes":[{"S1":1,"S2":1,"S3":1,"S4":1,"S5":1,"S6":1,"S7":1}]})", RequestLimits{},
+      eros::evaluator::WalkingProblem{});
+  REQUIRE(std::holds_alternative<Request>(named));
+
+  const std::string seven = "[1,1,1,1,1,1,1]";
+  CHECK(error_of(R"({"type":"evaluate","id":1,"genomes":[)" + seven + "]," + extra + "}").message ==
+        "'genomes[0]' has 7 genes; a genome has 8 (S1..walking.knee_gain)");
+  const ProtocolError unknown = error_of(R"({"type":"evaluate","id":1,"genomes":[{"S1":1,"S9":1}]})");
+  CHECK(unknown.code == "bad_genome");
+  CHECK_THAT(unknown.message, Catch::Contains("names gene 'S9', not one of S1..S7"));
+  const ProtocolError missing = error_of(R"({"type":"evaluate","id":1,"genomes":[{"S1":1,"S2":1,"S3":1,"S4":1,"S5":1,"S6":1}]})");
+  CHECK(missing.code == "bad_genome");
+  CHECK_THAT(missing.message, Catch::Contains("does not name gene 'S7'"));
+  const ProtocolError high = error_of(R"({"type":"evaluate","id":1,"genomes":[{"S1":1,"S2":1,"S3":1,"S4":1,"S5":1,"S6":1,"S7":2.6}]})");
+  CHECK(high.code == "out_of_range");
+  CHECK_THAT(high.message, Catch::Contains("'genomes[0].S7' = 2.6 is outside [h_min, h_max] = [1, 2.5]"));
+  const ProtocolError bad_extra = error_of(
+      R"({"type":"evaluate","id":1,"genomes":[)" + seven + R"(],"settings":{"episode":{"genes":{"extra":[{"path":3}]}}}})");
+  CHECK(bad_extra.code == "bad_settings");
+  CHECK_THAT(bad_extra.message, Catch::Contains("settings.episode: settings field 'genes.extra[0]'"));
+}

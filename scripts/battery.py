@@ -1,0 +1,334 @@
+#!/usr/bin/python3
+"""A fixed robustness battery: each genome walks every cell of grounds x pushes x frictions
+on the same seeds, with sensor noise on throughout; falls, distance and speed per cell.
+The episodes go through one `eros serve` (its thread pool, many one-episode batches at once).
+
+    scripts/battery.py [GENOME.json ...] [--default] [--events EVENTS.jsonl ...]
+        [--out results/battery] [--seeds 20] [--seed-base 90000] [--seconds S]
+        [--threads N] [--eros build/eros] [--quiet]
+
+The battery (fixed; only its size and seeds are options):
+  seeds     --seeds N battery seeds, --seed-base B .. B+N-1 (default 90000..90019: far from
+            the trial seeds an evolution derives by hash). Every cell of one seed uses it
+            as terrain.seed and disturbance.seed, so the cells of a seed meet the same
+            ground, the same push time and direction and the same noise stream.
+  ground    flat (the plane) and rough: terrain.roughness_m 0.01 (bumps of +-1 cm),
+            cell_m 0.05, slope_deg 0.
+  push      impulse 0, 0.2, 0.4, 0.6 N*s: disturbance.push_count 1, push_duration_s 0.1,
+            push_force_n = impulse / 0.1 (0, 2, 4, 6 N), push_start_s --push-start (3 s: after
+            the CPG's ramp); the episode draws the push's time uniformly in
+            [push_start_s, seconds - 0.1] and its direction uniformly on the horizontal circle.
+  friction  world.ground_friction 0.6 and 1.0.
+  noise     in every cell: disturbance.tilt_noise_rad 0.01 (pitch, roll), rate_noise_rad_s
+            0.05 (gyro), sole_noise_n 0.5 (each sole sensor); standard deviations.
+So 20 x 2 x 4 x 2 = 320 episodes per genome. Episode length: --seconds, else the genome's own
+episode setting (9 s by default). sls.seed and all else stay the genome's.
+
+Genomes: GENOME.json is {"name": "...", "genome": [numbers], "episode": {episode settings,
+as for eros eval --settings}} (name and episode optional); --default is eros eval's default
+genome; --events FILE takes the best_genome of run 0's done event with that run's
+settings.episode. The battery's settings are merged on top of the genome's episode (a deep
+merge of JSON objects).
+
+Writes into --out: battery.json (per genome and cell: trials, falls, fall fraction, mean
+distance, mean speed, mean |lateral drift| and its ratio to the mean distance; and every
+episode's result), battery.md (a table per genome and a summary comparing them) and
+battery.png (fall fraction per cell, one heatmap per genome). Progress goes to stderr.
+Exit 2 on a bad input (nothing is written), 1 when eros fails. Matplotlib + standard library."""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eroslib  # noqa: E402
+
+GROUNDS = [("flat", 0.0), ("rough_1cm", 0.01)]
+GROUND_LABEL = {"flat": "flat", "rough_1cm": "±1 cm"}
+IMPULSES_NS = [0.0, 0.2, 0.4, 0.6]
+FRICTIONS = [0.6, 1.0]
+PUSH_DURATION_S = 0.1
+NOISE = {"tilt_noise_rad": 0.01, "rate_noise_rad_s": 0.05, "sole_noise_n": 0.5}
+CELL_M = 0.05
+
+
+def fail(message, code=2):
+    print(f"battery: {message}", file=sys.stderr)
+    sys.exit(code)
+
+
+def merge(base, top):
+    """A deep merge of JSON objects: TOP's fields over BASE's, objects merged field by field."""
+    out = dict(base)
+    for key, value in top.items():
+        out[key] = merge(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
+
+
+def is_number(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def checked(entry, where):
+    """A genome entry {name, genome, episode} checked, or exit 2 naming what is wrong."""
+    if not isinstance(entry, dict):
+        fail(f"{where}: must be a JSON object {{\"name\", \"genome\", \"episode\"}}")
+    unknown = sorted(set(entry) - {"name", "genome", "episode"})
+    if unknown:
+        fail(f"{where}: unknown field(s) {', '.join(unknown)} (expected name, genome, episode)")
+    genome = entry.get("genome")
+    if not (isinstance(genome, list) and genome and all(is_number(g) for g in genome)):
+        fail(f"{where}: 'genome' must be a non-empty list of finite numbers, got {json.dumps(genome)[:80]}")
+    if not isinstance(entry.get("name", ""), str):
+        fail(f"{where}: 'name' must be a string")
+    if not isinstance(entry.get("episode", {}), dict):
+        fail(f"{where}: 'episode' must be a JSON object of episode settings")
+    return {"name": entry.get("name") or os.path.splitext(os.path.basename(where))[0],
+            "genome": [float(g) for g in genome], "episode": entry.get("episode", {})}
+
+
+def genome_file(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            entry = json.load(f)
+    except OSError as e:
+        fail(f"{path}: cannot read: {e.strerror}")
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        fail(f"{path}: not JSON: {e}")
+    return checked(entry, path)
+
+
+def events_genome(path):
+    """Run 0's best genome (its done event) with that run's episode settings (its run event)."""
+    try:
+        events = eroslib.read_json_lines(path)
+    except OSError as e:
+        fail(f"{path}: cannot read: {e.strerror}")
+    except (ValueError, UnicodeDecodeError) as e:
+        fail(f"{path}: {e}")
+    run = [e for e in events if isinstance(e, dict) and e.get("event") == "run" and e.get("run_id") == 0]
+    done = [e for e in events if isinstance(e, dict) and e.get("event") == "done" and e.get("run_id") == 0]
+    if not run or not done:
+        fail(f"{path}: no {'run' if not run else 'done'} event for run 0 (an events file of eros evolve, finished?)")
+    episode = run[0].get("settings", {}).get("episode") if isinstance(run[0].get("settings"), dict) else None
+    name = os.path.splitext(os.path.basename(path))[0]
+    return checked({"name": name, "genome": done[-1].get("best_genome"), "episode": episode or {}}, f"{path} (run 0)")
+
+
+def eros_defaults(eros):
+    """eros eval's default genome and every episode setting's default, by dotted path."""
+    try:
+        genome = eroslib.run_eval(eros, seconds=0.01)["genome"]
+        listed = subprocess.run([eros, "eval", "--list-settings"], capture_output=True, text=True, check=True)
+    except (eroslib.EvalError, subprocess.CalledProcessError) as e:
+        fail(f"eros eval failed: {e}", 1)
+    return genome, {d["path"]: d["default"] for d in map(json.loads, listed.stdout.splitlines()) if d}
+
+
+def setting(episode, path, defaults):
+    node = episode
+    for part in path.split("."):
+        if not isinstance(node, dict) or part not in node:
+            return defaults[path]
+        node = node[part]
+    return node
+
+
+def cells():
+    return [(g, r, i, mu) for g, r in GROUNDS for mu in FRICTIONS for i in IMPULSES_NS]
+
+
+def condition(seed, roughness, impulse, friction, push_start, seconds):
+    episode = {"terrain": {"roughness_m": roughness, "cell_m": CELL_M, "slope_deg": 0.0, "seed": seed},
+               "world": {"ground_friction": friction},
+               "disturbance": dict(NOISE, seed=seed, push_count=1, push_duration_s=PUSH_DURATION_S,
+                                   push_force_n=round(impulse / PUSH_DURATION_S, 9), push_start_s=push_start)}
+    if seconds is not None:
+        episode["seconds"] = seconds
+    return episode
+
+
+def run_battery(a, genomes):
+    """Every episode of every genome: [(genome index, seed, cell, result)], in a fixed order."""
+    episodes = []
+    for s in range(a.seed_base, a.seed_base + a.seeds):
+        for k, g in enumerate(genomes):
+            for cell in cells():
+                settings = merge(g["episode"], condition(s, cell[1], cell[2], cell[3], a.push_start, a.seconds))
+                episodes.append(((k, s, cell), (g["genome"], {"episode": settings})))
+    threads = a.threads or os.cpu_count() or 1
+    chunk = 16 * threads
+    out, started, shown = [], time.monotonic(), 0.0
+    try:
+        with eroslib.Server(a.eros, threads=a.threads, connections=2 * threads) as server:
+            for first in range(0, len(episodes), chunk):
+                part = episodes[first:first + chunk]
+                answers = server.evaluate_episodes([e for _, e in part], errors="return")
+                for (key, (_, settings)), answer in zip(part, answers):
+                    if isinstance(answer, eroslib.RequestError):
+                        fail(f"genome '{genomes[key[0]]['name']}': eros refused it: {answer.message}")
+                    out.append((key, answer))
+                now = time.monotonic()
+                if not a.quiet and (now - shown >= 3 or len(out) == len(episodes)):
+                    shown = now
+                    print(f"battery: {len(out)}/{len(episodes)} episodes, {now - started:.0f} s", file=sys.stderr)
+    except eroslib.ServerError as e:
+        fail(str(e), 1)
+    return out
+
+
+def cell_summary(results):
+    n = len(results)
+    falls = sum(bool(r["fell"]) for r in results)
+    distance = sum(r["distance_m"] for r in results) / n
+    drift = sum(abs(r["lateral_drift_m"]) for r in results) / n
+    return {"trials": n, "falls": falls, "fall_fraction": falls / n, "mean_distance_m": distance,
+            "mean_speed_mps": sum(r["mean_velocity_mps"] for r in results) / n,
+            "mean_abs_lateral_drift_m": drift, "lateral_drift_per_distance": drift / distance if distance > 0 else None}
+
+
+def summarise(genome, episodes):
+    """Per-cell numbers and the summary figures of one genome."""
+    by_cell = {c: [] for c in cells()}
+    for (_, seed, cell), result in episodes:
+        by_cell[cell].append(result)
+    table = [dict(ground=c[0], impulse_ns=c[2], friction=c[3], **cell_summary(by_cell[c])) for c in cells()]
+
+    def pooled(keep):
+        return cell_summary([r for c in cells() if keep(*c) for r in by_cell[c]])
+    rough = pooled(lambda g, _, i, mu: g == "rough_1cm" and i <= 0.4 + 1e-9)
+    flat = pooled(lambda g, _, i, mu: g == "flat" and i <= 0.4 + 1e-9)
+    calm = pooled(lambda g, _, i, mu: g == "flat" and i == 0)
+    every = pooled(lambda *c: True)
+    summary = {"falls_all": [every["falls"], every["trials"]],
+               "falls_flat_push_le_0.4": [flat["falls"], flat["trials"]],
+               "falls_rough_push_le_0.4": [rough["falls"], rough["trials"]],
+               "flat_no_push_speed_mps": calm["mean_speed_mps"],
+               "flat_no_push_lateral_drift_per_distance": calm["lateral_drift_per_distance"]}
+    raw = [{"seed": seed, "ground": cell[0], "impulse_ns": cell[2], "friction": cell[3], "result": result}
+           for (_, seed, cell), result in episodes]
+    return dict(genome, cells=table, summary=summary, episodes=raw)
+
+
+def percent(x):
+    return "n/a" if x is None else f"{100 * x:.1f}"
+
+
+def markdown(report):
+    b = report["battery"]
+    lines = [f"# Robustness battery\n\n{b['seeds']} seeds ({b['seed_base']}..{b['seed_base'] + b['seeds'] - 1}) x "
+             f"ground {{flat, ±1 cm}} x push {{0, 0.2, 0.4, 0.6}} N·s (one push of {PUSH_DURATION_S:g} s after "
+             f"{b['push_start_s']:g} s) x friction {{0.6, 1.0}}; sensor noise {NOISE['tilt_noise_rad']:g} rad, "
+             f"{NOISE['rate_noise_rad_s']:g} rad/s, {NOISE['sole_noise_n']:g} N in every cell. eros {b['eros']}.\n",
+             "## Summary\n",
+             "| genome | s | falls, all cells | falls, flat, pushes ≤ 0.4 N·s | falls, ±1 cm, pushes ≤ 0.4 N·s | "
+             "flat speed, no push (m/s) | lateral drift, flat, no push (%) |", "|---|---|---|---|---|---|---|"]
+    for g in report["genomes"]:
+        s = g["summary"]
+        lines.append(f"| {g['name']} | {g['seconds']:g} | " + " | ".join(
+            f"{f}/{n}" for f, n in (s["falls_all"], s["falls_flat_push_le_0.4"], s["falls_rough_push_le_0.4"]))
+            + f" | {s['flat_no_push_speed_mps']:.3f} | {percent(s['flat_no_push_lateral_drift_per_distance'])} |")
+    for g in report["genomes"]:
+        lines += [f"\n## {g['name']}\n", f"genome {', '.join(f'{v:g}' for v in g['genome'])}; "
+                  f"{g['seconds']:g} s episodes\n",
+                  "| ground | friction | push (N·s) | trials | falls | fall % | mean distance (m) | "
+                  "mean speed (m/s) | lateral drift (%) |", "|---|---|---|---|---|---|---|---|---|"]
+        for c in g["cells"]:
+            lines.append(f"| {GROUND_LABEL[c['ground']]} | {c['friction']:.1f} | {c['impulse_ns']:g} | {c['trials']} | "
+                         f"{c['falls']} | {percent(c['fall_fraction'])} | {c['mean_distance_m']:.2f} | "
+                         f"{c['mean_speed_mps']:.3f} | {percent(c['lateral_drift_per_distance'])} |")
+    return "\n".join(lines) + "\n"
+
+
+def heatmaps(report, path):
+    plt = eroslib.pyplot()
+    genomes = report["genomes"]
+    rows = [(g, mu) for g, _ in GROUNDS for mu in FRICTIONS]
+    fig, axes = plt.subplots(1, len(genomes), figsize=(2.2 + 3.2 * len(genomes), 3.6), squeeze=False, sharey=True)
+    for ax, g in zip(axes[0], genomes):
+        at = {(c["ground"], c["friction"], c["impulse_ns"]): c for c in g["cells"]}
+        grid = [[at[(gr, mu, i)]["fall_fraction"] for i in IMPULSES_NS] for gr, mu in rows]
+        image = ax.imshow(grid, cmap="Reds", vmin=0, vmax=1, aspect="auto")
+        for y, (gr, mu) in enumerate(rows):
+            for x, i in enumerate(IMPULSES_NS):
+                c = at[(gr, mu, i)]
+                ax.text(x, y, f"{c['falls']}/{c['trials']}", ha="center", va="center",
+                        color="white" if c["fall_fraction"] > 0.6 else "black", fontsize=9)
+        ax.set_xticks(range(len(IMPULSES_NS)), [f"{i:g}" for i in IMPULSES_NS])
+        ax.set_yticks(range(len(rows)), [f"{GROUND_LABEL[gr]}, μ {mu:.1f}" for gr, mu in rows])
+        ax.tick_params(axis="y", labelleft=ax is axes[0][0])
+        ax.set_xlabel("push impulse (N·s)")
+        ax.set_title(g["name"], fontsize=10)
+    fig.colorbar(image, ax=list(axes[0]), label="fall fraction", fraction=0.05)
+    fig.suptitle(f"Falls per cell, {report['battery']['seeds']} seeds each", fontsize=10)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("genomes", nargs="*", metavar="GENOME.json", help="genome files {name, genome, episode}")
+    p.add_argument("--default", action="store_true", help="also eros eval's default genome")
+    p.add_argument("--events", action="append", default=[], metavar="FILE",
+                   help="an eros evolve events file: run 0's best genome with its episode settings (repeatable)")
+    p.add_argument("--out", default="results/battery", help="output folder (default results/battery)")
+    p.add_argument("--seeds", type=int, default=20, help="battery seeds per cell (default 20)")
+    p.add_argument("--seed-base", type=int, default=90000, help="the first battery seed (default 90000)")
+    p.add_argument("--seconds", type=float, help="episode length (s; default: the genome's episode setting, 9)")
+    p.add_argument("--push-start", type=float, default=3.0,
+                   help="disturbance.push_start_s (s, default 3: after the CPG's ramp)")
+    p.add_argument("--threads", type=int, default=0, help="eros serve worker threads (default 0: all cores)")
+    eroslib.add_eros_argument(p)
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    a = p.parse_intermixed_args()
+    if a.seeds < 1:
+        p.error("--seeds must be at least 1")
+    if not 0 <= a.seed_base <= 2**31 - a.seeds:
+        p.error("--seed-base must be in [0, 2^31 - seeds]")
+    if a.seconds is not None and not 0 < a.seconds <= 600:
+        p.error("--seconds must be in (0, 600]")
+    if not (math.isfinite(a.push_start) and a.push_start >= 0) or a.threads < 0:
+        p.error("--push-start and --threads must be >= 0")
+    genomes = [genome_file(path) for path in a.genomes] + [events_genome(path) for path in a.events]
+    if not genomes and not a.default:
+        p.error("no genome: give GENOME.json files, --default or --events FILE")
+    eroslib.require_eros(a.eros, "battery")
+    default_genome, defaults = eros_defaults(a.eros)
+    if a.default:
+        genomes.append({"name": "default", "genome": default_genome, "episode": {}})
+    seen = {}
+    for g in genomes:  # names are the keys of the tables: make them unique
+        seen[g["name"]] = seen.get(g["name"], 0) + 1
+        if seen[g["name"]] > 1:
+            g["name"] += f" ({seen[g['name']]})"
+        g["seconds"] = a.seconds if a.seconds is not None else setting(g["episode"], "seconds", defaults)
+        if not is_number(g["seconds"]):
+            fail(f"genome '{g['name']}': its episode 'seconds' is not a number")
+        if g["seconds"] - PUSH_DURATION_S < a.push_start:
+            print(f"battery: warning: genome '{g['name']}': {g['seconds']:g} s episodes end before the pushes "
+                  f"(push_start_s {a.push_start:g} s): no push lands (--push-start)", file=sys.stderr)
+    episodes = run_battery(a, genomes)
+    version = json.loads(subprocess.run([a.eros, "--version"], capture_output=True, text=True).stdout or "{}")
+    report = {"battery": {"seeds": a.seeds, "seed_base": a.seed_base, "grounds": dict(GROUNDS), "cell_m": CELL_M,
+                          "impulses_ns": IMPULSES_NS, "frictions": FRICTIONS, "push_duration_s": PUSH_DURATION_S,
+                          "push_start_s": a.push_start, "noise": NOISE, "seconds": a.seconds,
+                          "eros": f"{version.get('eros', '?')} ({version.get('commit', '?')})"},
+              "genomes": [summarise(g, [(key, r) for key, r in episodes if key[0] == k])
+                          for k, g in enumerate(genomes)]}
+    os.makedirs(a.out, exist_ok=True)
+    with open(os.path.join(a.out, "battery.json"), "w") as f:
+        json.dump(report, f, indent=1)
+        f.write("\n")
+    text = markdown(report)
+    with open(os.path.join(a.out, "battery.md"), "w") as f:
+        f.write(text)
+    heatmaps(report, os.path.join(a.out, "battery.png"))
+    print(text[:text.find("\n## ", text.find("## Summary"))])  # the summary, on stdout
+    print(f"\nwrote {', '.join(os.path.join(a.out, n) for n in ('battery.json', 'battery.md', 'battery.png'))}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,82 @@
+#!/usr/bin/python3
+"""scripts/battery.py end to end on a tiny battery: one seed, 2 s episodes (pushes from 1 s
+so that they land), the default genome and a genome file that spells out the default
+walking setting. Checks the 16 cells of one trial each, the three files, that the genome
+file walks the default's episodes bit for bit, that the pushes change the walk, and that
+bad genome files exit 2 with a message and write nothing.
+
+    /usr/bin/python3 tests/scripts/battery_check.py EROS     (CTest: battery_small)
+
+Prints "battery_check: ok", or exits non-zero naming what failed.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+BATTERY = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts", "battery.py")
+DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]  # eros eval's default genome
+
+
+def check(condition, message):
+    if not condition:
+        sys.exit(f"battery_check: {message}")
+
+
+def battery(eros, out, *args):
+    return subprocess.run([sys.executable, BATTERY, "--eros", eros, "--out", out, "--threads", "2", "--quiet", *args],
+                          capture_output=True, text=True, timeout=300)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("eros", help="the eros binary")
+    eros = parser.parse_args().eros
+    with tempfile.TemporaryDirectory() as tmp:
+        genome_file = os.path.join(tmp, "spelled.json")
+        with open(genome_file, "w") as f:
+            json.dump({"name": "spelled", "genome": DEFAULT_GENOME, "episode": {"walking": {"tau_s": 0.12}}}, f)
+        out = os.path.join(tmp, "out")
+        done = battery(eros, out, "--default", genome_file, "--seeds", "1", "--seconds", "2", "--push-start", "1")
+        check(done.returncode == 0, f"battery failed (exit {done.returncode}): {done.stderr[-1500:]}")
+        for name in ("battery.json", "battery.md", "battery.png"):
+            check(os.path.getsize(os.path.join(out, name)) > 500, f"{name} missing or nearly empty")
+        with open(os.path.join(out, "battery.json")) as f:
+            report = json.load(f)
+        by_name = {g["name"]: g for g in report["genomes"]}
+        check(sorted(by_name) == ["default", "spelled"], f"genomes {sorted(by_name)}")
+        for g in by_name.values():
+            check(len(g["cells"]) == 16 and all(c["trials"] == 1 for c in g["cells"]),
+                  f"{g['name']}: {len(g['cells'])} cells, trials {[c['trials'] for c in g['cells']]}")
+            check(len(g["episodes"]) == 16, f"{g['name']}: {len(g['episodes'])} episodes")
+            check({(c["ground"], c["impulse_ns"], c["friction"]) for c in g["cells"]} ==
+                  {(gr, i, mu) for gr in ("flat", "rough_1cm") for i in (0, 0.2, 0.4, 0.6) for mu in (0.6, 1.0)},
+                  f"{g['name']}: the cells are not the battery's")
+        same = [a["result"]["distance_m"] == b["result"]["distance_m"]
+                for a, b in zip(by_name["default"]["episodes"], by_name["spelled"]["episodes"])]
+        check(all(same), "the genome file with the default walking setting walked otherwise than --default")
+        flat = {(e["impulse_ns"], e["friction"]): e["result"] for e in by_name["default"]["episodes"]
+                if e["ground"] == "flat"}
+        check(flat[(0.6, 1.0)]["lateral_drift_m"] != flat[(0.0, 1.0)]["lateral_drift_m"], "the push changed nothing")
+        with open(os.path.join(out, "battery.md")) as f:
+            text = f.read()
+        check("## Summary" in text and "| default |" in text and "| spelled |" in text, "battery.md lacks a table")
+
+        bad_out = os.path.join(tmp, "bad")
+        for content, expect in [('{"genome": [1.5, "x"]}', "'genome' must be a non-empty list"),
+                                ("{not json", "not JSON"),
+                                ('{"genome": [1.5], "episode": 3}', "'episode' must be a JSON object")]:
+            bad = os.path.join(tmp, "bad.json")
+            with open(bad, "w") as f:
+                f.write(content)
+            done = battery(eros, bad_out, bad, "--seeds", "1", "--seconds", "2")
+            check(done.returncode == 2 and expect in done.stderr,
+                  f"bad genome {content}: exit {done.returncode}, stderr {done.stderr.strip()[-300:]!r}")
+            check(not os.path.exists(bad_out), f"bad genome {content}: wrote {bad_out}")
+    print("battery_check: ok")
+
+
+if __name__ == "__main__":
+    main()
