@@ -30,17 +30,19 @@ std::string duration_text(double seconds) {
 
 int evolve_command(int argc, char** argv) {
   cxxopts::Options options("eros evolve",
-                           "Evolve S1..S7 with the steady-state GA; writes JSON-lines events and a checkpoint per "
-                           "generation (see docs/events.md)");
+                           "Evolve S1..S7 (and any extra genes) with the paper's steady-state GA or CMA-ES; writes "
+                           "JSON-lines events and a checkpoint per generation (see docs/events.md, docs/evolution.md)");
   options.add_options()
       ("seed", "Random seed of the first run (run r uses seed + r)", cxxopts::value<std::string>())
       ("generations", "Generations per run (paper: 500)", cxxopts::value<std::string>())
-      ("population", "Population size (paper: 16)", cxxopts::value<std::string>())
-      ("offspring", "Offspring per generation, evaluated in parallel (paper: 1)", cxxopts::value<std::string>())
+      ("algorithm", "ssga (the paper's steady-state GA, default) or cmaes", cxxopts::value<std::string>())
+      ("population", "Population size (paper: 16); with cmaes, λ (default 4 + 3 ln n)", cxxopts::value<std::string>())
+      ("offspring", "Offspring per generation, evaluated in parallel (paper: 1; ssga only)", cxxopts::value<std::string>())
       ("runs", "Independent runs sharing the pool", cxxopts::value<std::string>())
       ("sls", "Stability learning system during evolution: on or off (default off: the paper's first stage)",
        cxxopts::value<std::string>())
-      ("config", "Settings file (JSON: seed, runs, ga {...}, episode {...}); flags override it",
+      ("config", "Settings file (JSON: seed, runs, algorithm, ga {...}, cmaes {...}, episode {...}, trials {...}); "
+       "flags override it",
        cxxopts::value<std::string>())
       ("out", "Events file (JSON lines); its checkpoint is OUT.checkpoint.json",
        cxxopts::value<std::string>()->default_value("evolution.jsonl"))
@@ -59,7 +61,7 @@ int evolve_command(int argc, char** argv) {
       if (args.count(flag))
         throw UsageError(std::string("--resume continues the events file it names and replaces nothing; drop --") + flag);
   if (resuming)
-    for (const char* flag : {"seed", "generations", "population", "offspring", "runs", "config", "sls"})
+    for (const char* flag : {"seed", "generations", "algorithm", "population", "offspring", "runs", "config", "sls"})
       if (args.count(flag)) throw UsageError(std::string("--resume takes its settings from the checkpoint; drop --") + flag);
 
   evaluator::EvolutionSettings settings;
@@ -82,8 +84,16 @@ int evolve_command(int argc, char** argv) {
         throw UsageError(e.what());
       }
     }
+    if (args.count("algorithm")) {
+      const auto algorithm = evaluator::algorithm_from(string_option(args, "algorithm"));
+      if (!algorithm) throw UsageError("--algorithm: expected ssga or cmaes, got '" + string_option(args, "algorithm") + "'");
+      settings.algorithm = *algorithm;
+    }
+    const bool cmaes = settings.algorithm == evaluator::Algorithm::cmaes;
+    if (cmaes && args.count("offspring"))
+      throw UsageError("--offspring is the SSGA's; CMA-ES evaluates its whole population (--population, λ) each generation");
     if (args.count("generations")) settings.ga.generations = integer_option(args, "generations");
-    if (args.count("population")) settings.ga.population = integer_option(args, "population");
+    if (args.count("population")) (cmaes ? settings.cmaes.population : settings.ga.population) = integer_option(args, "population");
     if (args.count("offspring")) settings.ga.offspring = integer_option(args, "offspring");
     if (args.count("runs")) settings.runs = integer_option(args, "runs");
     if (args.count("sls")) settings.episode.sls.enabled = on_off_option(args, "sls");
@@ -111,17 +121,18 @@ int evolve_command(int argc, char** argv) {
   const bool terminal = isatty(STDERR_FILENO);
   // A generation evaluates offspring × runs genomes and waits for them all: more slots than
   // that stay idle (the paper's λ = 1 keeps one worker busy).
-  const long long per_generation = static_cast<long long>(evolution.settings().ga.offspring) * evolution.settings().runs;
+  const long long per_generation =
+      static_cast<long long>(evolution.batch_size()) * evolution.settings().runs * evolution.settings().trials.count;
   if (backend.mpi() && backend.evaluation_threads() > per_generation)
     std::cerr << "eros evolve: " << backend.evaluation_threads() << " worker threads, but a generation evaluates "
-              << per_generation << " genome(s) (--offspring " << evolution.settings().ga.offspring << " x --runs "
-              << evolution.settings().runs << "): " << backend.evaluation_threads() - per_generation
-              << " of them stay idle; raise --offspring or --runs to use them (docs/scaling.md)\n";
+              << per_generation << " episode(s) (" << evolution.batch_size() << " per run x --runs "
+              << evolution.settings().runs << " x " << evolution.settings().trials.count << " trials): " << backend.evaluation_threads() - per_generation
+              << " of them stay idle; raise --offspring (ssga), --population (cmaes) or --runs to use them (docs/scaling.md)\n";
   const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
     if (!terminal) return;
     const double rate = p.evaluations / std::max(1e-9, p.elapsed_s);
     const double left = p.generations - p.generation;
-    const double eta = rate > 0 ? left * evolution.settings().runs * evolution.settings().ga.offspring / rate : 0;
+    const double eta = rate > 0 ? left * static_cast<double>(per_generation) / rate : 0;  // rate counts episodes
     std::cerr << "\reros evolve: generation " << p.generation << "/" << p.generations << "  best "
               << p.best_fitness << "  " << rate << " evaluations/s  ETA " << duration_text(eta) << "   "
               << std::flush;

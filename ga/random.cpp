@@ -1,6 +1,9 @@
 #include "ga/random.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <numbers>
 
 namespace eros::ga {
@@ -55,6 +58,32 @@ std::uint64_t derive_seed(std::uint64_t a, std::uint64_t b) {
   std::uint64_t x = a ^ (0x632be59bd9b4e019ULL + (b << 6) + (b >> 2));
   splitmix64(x);
   return splitmix64(x);
+}
+
+nlohmann::json word_to_json(std::uint64_t word) { return std::to_string(word); }
+
+std::uint64_t word_from_json(const nlohmann::json& text, const char* what) {
+  if (!text.is_string()) throw std::invalid_argument(std::string(what) + " must be a 64-bit word as decimal text");
+  const std::string& s = text.get_ref<const std::string&>();
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (s.empty() || error != std::errc() || end != s.data() + s.size())
+    throw std::invalid_argument(std::string(what) + " is not a 64-bit word: '" + s + "'");
+  return value;
+}
+
+nlohmann::json state_to_json(const Random& random) {
+  nlohmann::json words = nlohmann::json::array();
+  for (const std::uint64_t w : random.state()) words.push_back(word_to_json(w));
+  return words;
+}
+
+Random random_from_json(const nlohmann::json& words) {
+  if (!words.is_array() || words.size() != 4) throw std::invalid_argument("random_state must hold 4 words");
+  Random::State s;
+  for (std::size_t k = 0; k < 4; ++k) s[k] = word_from_json(words[k], "random_state");
+  if (s[0] == 0 && s[1] == 0 && s[2] == 0 && s[3] == 0) throw std::invalid_argument("random_state is all zero");
+  return Random::from_state(s);
 }
 
 }  // namespace eros::ga

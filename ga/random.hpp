@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdint>
 
+#include <nlohmann/json.hpp>
+
 namespace eros::ga {
 
 class Random {
@@ -24,6 +26,14 @@ class Random {
  private:
   State s_{};
 };
+
+/// A 64-bit word as decimal text (JSON numbers do not hold 64-bit words exactly everywhere),
+/// and back: throws std::invalid_argument naming `what` unless it is all digits and fits.
+nlohmann::json word_to_json(std::uint64_t word);
+std::uint64_t word_from_json(const nlohmann::json& text, const char* what);
+/// A stream's state as four words, and back (refusing the all-zero state, which never moves).
+nlohmann::json state_to_json(const Random& random);
+Random random_from_json(const nlohmann::json& words);
 
 /// A seed derived from two numbers (e.g. run seed and evaluation index): splitmix64 mixing.
 std::uint64_t derive_seed(std::uint64_t a, std::uint64_t b);

@@ -7,13 +7,6 @@
 #include <stdexcept>
 
 namespace eros::ga {
-namespace {
-
-// Non-finite fitness (never expected from the pool) sorts as the worst.
-double rank_value(double fitness) { return std::isfinite(fitness) ? fitness : 1e300; }
-
-}  // namespace
-
 std::string validate(const GaSettings& s) {
   if (s.population < 2 || s.population > 100000) return "population must be in [2, 100000], got " + std::to_string(s.population);
   if (s.generations < 0 || s.generations > 10000000) return "generations must be in [0, 1e7], got " + std::to_string(s.generations);
@@ -59,15 +52,6 @@ GaSettings ga_settings_from_json(const nlohmann::json& j) {
   return s;
 }
 
-std::string validate(const Bounds& b) {
-  if (b.lower.empty() || b.lower.size() > 1000) return "a genome must have 1 to 1000 genes";
-  if (b.upper.size() != b.lower.size()) return "the bounds must give a lower and an upper value for every gene";
-  for (std::size_t i = 0; i < b.lower.size(); ++i)
-    if (!(std::isfinite(b.lower[i]) && std::isfinite(b.upper[i]) && b.lower[i] < b.upper[i]))
-      return "gene " + std::to_string(i + 1) + " must have finite bounds with lower < upper";
-  return {};
-}
-
 SteadyStateGa::SteadyStateGa(const GaSettings& settings, const Bounds& bounds, std::uint64_t seed)
     : settings_(settings), bounds_(bounds), seed_(seed), random_(seed) {
   if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("ga settings: " + why);
@@ -79,6 +63,12 @@ const Individual& SteadyStateGa::best() const {
   return *std::min_element(population_.begin(), population_.end(), [](const Individual& a, const Individual& b) {
     return rank_value(a.fitness) < rank_value(b.fitness);
   });
+}
+
+double SteadyStateGa::mean_fitness() const {
+  double sum = 0;
+  for (const Individual& i : population_) sum += i.fitness;
+  return population_.empty() ? 0.0 : sum / static_cast<double>(population_.size());
 }
 
 std::vector<std::vector<double>> SteadyStateGa::initial_genomes() {
@@ -144,67 +134,28 @@ int SteadyStateGa::insert(const std::vector<std::vector<double>>& offspring, con
 
 nlohmann::json SteadyStateGa::to_json() const {
   nlohmann::json population = nlohmann::json::array();
-  for (const Individual& i : population_) population.push_back({{"genome", i.genome}, {"fitness", i.fitness}, {"id", i.id}});
-  const Random::State& s = random_.state();
-  // The stream state as decimal strings: JSON numbers do not hold 64-bit words exactly everywhere.
-  return {{"settings", ga::to_json(settings_)},
-          {"lower", bounds_.lower},
-          {"upper", bounds_.upper},
-          {"seed", std::to_string(seed_)},
-          {"random_state", {std::to_string(s[0]), std::to_string(s[1]), std::to_string(s[2]), std::to_string(s[3])}},
-          {"generation", generation_},
-          {"evaluations", evaluations_},
-          {"population", population}};
+  for (const Individual& i : population_) population.push_back(ga::to_json(i));
+  nlohmann::json state = common_state(*this, ga::to_json(settings_), random_.state());
+  state["population"] = std::move(population);
+  return state;
 }
 
 SteadyStateGa SteadyStateGa::from_json(const nlohmann::json& j) {
   try {
     // Every field checked before it is trusted: a checkpoint may be cut, edited or foreign.
-    auto word = [](const nlohmann::json& text, const char* what) {
-      std::uint64_t value = 0;
-      const std::string s = text.get<std::string>();
-      const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-      if (s.empty() || error != std::errc() || end != s.data() + s.size())
-        throw std::invalid_argument(std::string(what) + " is not a 64-bit word: '" + s + "'");
-      return value;
-    };
     SteadyStateGa ga(ga_settings_from_json(j.at("settings")),
                      {j.at("lower").get<std::vector<double>>(), j.at("upper").get<std::vector<double>>()},
-                     word(j.at("seed"), "seed"));
-    Random::State s;
-    if (j.at("random_state").size() != 4) throw std::invalid_argument("random_state must hold 4 words");
-    for (int k = 0; k < 4; ++k) s[k] = word(j.at("random_state").at(k), "random_state");
-    if (s[0] == 0 && s[1] == 0 && s[2] == 0 && s[3] == 0) throw std::invalid_argument("random_state is all zero");
-    ga.random_ = Random::from_state(s);
-    const long long generation = j.at("generation").get<long long>(), evaluations = j.at("evaluations").get<long long>();
+                     word_from_json(j.at("seed"), "seed"));
+    ga.random_ = random_from_json(j.at("random_state"));
     const GaSettings& settings = ga.settings_;
-    if (generation < 0 || generation > settings.generations)
-      throw std::invalid_argument("generation " + std::to_string(generation) + " is outside [0, " +
-                                  std::to_string(settings.generations) + "]");
-    // The initial population, then λ offspring per generation: the count follows from the generation.
-    const long long expected = static_cast<long long>(settings.population) + generation * settings.offspring;
-    if (evaluations != expected)
-      throw std::invalid_argument("evaluations " + std::to_string(evaluations) + " do not match generation " +
-                                  std::to_string(generation) + " (expected " + std::to_string(expected) + ")");
-    ga.generation_ = static_cast<int>(generation);
-    ga.evaluations_ = evaluations;
+    const Counters counters = counters_from_json(j, settings.generations, settings.population, settings.offspring);
+    ga.generation_ = counters.generation;
+    ga.evaluations_ = counters.evaluations;
     const auto& population = j.at("population");
     if (static_cast<int>(population.size()) != settings.population)
       throw std::invalid_argument("the population holds " + std::to_string(population.size()) + " individuals, not " +
                                   std::to_string(settings.population));
-    for (const auto& i : population) {
-      Individual individual{i.at("genome").get<std::vector<double>>(), i.at("fitness").get<double>(), i.at("id").get<long long>()};
-      if (individual.genome.size() != ga.bounds_.lower.size())
-        throw std::invalid_argument("a genome has " + std::to_string(individual.genome.size()) + " genes, not " +
-                                    std::to_string(ga.bounds_.lower.size()));
-      for (std::size_t g = 0; g < individual.genome.size(); ++g)
-        if (!(individual.genome[g] >= ga.bounds_.lower[g] && individual.genome[g] <= ga.bounds_.upper[g]))
-          throw std::invalid_argument("gene " + std::to_string(g + 1) + " of individual " + std::to_string(individual.id) +
-                                      " is outside its bounds");
-      if (std::isnan(individual.fitness)) throw std::invalid_argument("a fitness is not a number");
-      if (individual.id < 0 || individual.id >= evaluations) throw std::invalid_argument("an individual's id is out of range");
-      ga.population_.push_back(std::move(individual));
-    }
+    for (const auto& i : population) ga.population_.push_back(individual_from_json(i, ga.bounds_, ga.evaluations_));
     return ga;
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(std::string("GA state: ") + e.what());

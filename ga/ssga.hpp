@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ga/optimiser.hpp"
 #include "ga/random.hpp"
 
 namespace eros::ga {
@@ -33,45 +34,37 @@ std::string validate(const GaSettings& settings);
 nlohmann::json to_json(const GaSettings& settings);
 GaSettings ga_settings_from_json(const nlohmann::json& j);  ///< throws std::invalid_argument naming a bad field
 
-/// The box a genome lives in: one [lower, upper] per gene.
-struct Bounds {
-  std::vector<double> lower, upper;
-  std::size_t dimension() const { return lower.size(); }
-};
-std::string validate(const Bounds& bounds);
-
-struct Individual {
-  std::vector<double> genome;
-  double fitness = 0;
-  long long id = 0;  ///< evaluation index within the run
-};
-
-class SteadyStateGa {
+class SteadyStateGa final : public Optimiser {
  public:
   SteadyStateGa(const GaSettings& settings, const Bounds& bounds, std::uint64_t seed);
 
+  const char* algorithm() const override { return "ssga"; }
   const GaSettings& settings() const { return settings_; }
-  const Bounds& bounds() const { return bounds_; }
-  std::uint64_t seed() const { return seed_; }
-  int generation() const { return generation_; }      ///< 0 until the initial population is in
-  long long evaluations() const { return evaluations_; }
+  const Bounds& bounds() const override { return bounds_; }
+  std::uint64_t seed() const override { return seed_; }
+  int generation() const override { return generation_; }  ///< 0 until the initial population is in
+  int generations() const override { return settings_.generations; }
+  long long evaluations() const override { return evaluations_; }
+  int batch_size() const override { return settings_.offspring; }
   const std::vector<Individual>& population() const { return population_; }
-  const Individual& best() const;
-  bool initialised() const { return !population_.empty(); }
-  bool finished() const { return initialised() && generation_ >= settings_.generations; }
+  const Individual& best() const override;
+  std::vector<Individual> members() const override { return population_; }
+  double mean_fitness() const override;
+  bool initialised() const override { return !population_.empty(); }
 
   /// The random initial population, uniform within the bounds.
-  std::vector<std::vector<double>> initial_genomes();
-  void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness);
+  std::vector<std::vector<double>> initial_genomes() override;
+  void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) override;
 
   /// λ offspring from the run's own stream.
-  std::vector<std::vector<double>> make_offspring();
+  std::vector<std::vector<double>> make_offspring() override;
   /// Inserts them in offspring order; counts one generation. Returns how many replaced.
-  int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness);
+  int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) override;
 
   /// The whole state (settings, bounds, population, generation, stream), for checkpoints.
-  nlohmann::json to_json() const;
+  nlohmann::json to_json() const override;
   static SteadyStateGa from_json(const nlohmann::json& state);
+  std::unique_ptr<Optimiser> clone() const override { return std::make_unique<SteadyStateGa>(*this); }
 
  private:
   int tournament();

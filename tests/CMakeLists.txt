@@ -11,6 +11,7 @@ add_executable(eros_tests
   robot_model/cpg/sensor_feedback_test.cpp
   rnn/elman_test.cpp
   ga/ssga_test.cpp
+  ga/cmaes_test.cpp
   evaluator/episode/problem_test.cpp
   evaluator/episode/genome_settings_test.cpp
   evaluator/episode/fitness_test.cpp
@@ -25,6 +26,7 @@ add_executable(eros_tests
   evaluator/evolution/evolution_test.cpp
   evaluator/evolution/trials_test.cpp
   evaluator/evolution/extra_genes_test.cpp
+  evaluator/evolution/cmaes_evolution_test.cpp
   evaluator/evolution/checkpoint_test.cpp
   evaluator/server/protocol_test.cpp
   evaluator/server/server_test.cpp

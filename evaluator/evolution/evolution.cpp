@@ -34,10 +34,35 @@ const EvolutionSettings& checked(const EvolutionSettings& s) {
   return s;
 }
 
+// The optimiser of run r, and the settings its state must carry.
+ga::CmaesSettings cmaes_of(const EvolutionSettings& s) {
+  ga::CmaesSettings c = s.cmaes;
+  c.generations = s.ga.generations;
+  return c;
+}
+
+nlohmann::json optimiser_settings(const EvolutionSettings& s) {
+  return s.algorithm == Algorithm::cmaes ? ga::to_json(cmaes_of(s)) : ga::to_json(s.ga);
+}
+
+std::unique_ptr<ga::Optimiser> make_optimiser(const EvolutionSettings& s, const ga::Bounds& bounds, std::uint64_t seed) {
+  if (s.algorithm == Algorithm::cmaes) return std::make_unique<ga::Cmaes>(cmaes_of(s), bounds, seed);
+  return std::make_unique<ga::SteadyStateGa>(s.ga, bounds, seed);
+}
+
 }  // namespace
+
+const char* to_string(Algorithm a) { return a == Algorithm::cmaes ? "cmaes" : "ssga"; }
+
+std::optional<Algorithm> algorithm_from(const std::string& name) {
+  if (name == "ssga") return Algorithm::ssga;
+  if (name == "cmaes") return Algorithm::cmaes;
+  return std::nullopt;
+}
 
 std::string validate(const EvolutionSettings& s) {
   if (std::string why = ga::validate(s.ga); !why.empty()) return why;
+  if (std::string why = ga::validate(cmaes_of(s)); !why.empty()) return why;
   if (std::string why = validate(s.episode); !why.empty()) return why;
   if (s.runs < 1 || s.runs > 1000) return "runs must be in [1, 1000], got " + std::to_string(s.runs);
   if (std::string why = validate(s.trials); !why.empty()) return why;
@@ -48,8 +73,15 @@ std::string validate(const EvolutionSettings& s) {
 }
 
 nlohmann::json to_json(const EvolutionSettings& s) {
-  return {{"seed", std::to_string(s.seed)}, {"runs", s.runs},           {"ga", ga::to_json(s.ga)},
-          {"episode", to_json(s.episode)},    {"trials", to_json(s.trials)}};
+  nlohmann::json cmaes = ga::to_json(s.cmaes);
+  cmaes.erase("generations");  // the run length is ga.generations
+  nlohmann::json out = {{"seed", std::to_string(s.seed)}, {"runs", s.runs},           {"ga", ga::to_json(s.ga)},
+                        {"episode", to_json(s.episode)},    {"trials", to_json(s.trials)}};
+  if (s.algorithm != Algorithm::ssga) {  // the SSGA's settings stay as they were before CMA-ES
+    out["algorithm"] = to_string(s.algorithm);
+    out["cmaes"] = cmaes;
+  }
+  return out;
 }
 
 std::uint64_t parse_seed(const std::string& text, const std::string& what) {
@@ -80,6 +112,17 @@ EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& con
       if (!value.is_object()) throw std::invalid_argument("config field 'ga' must be an object");
       for (const auto& [k, v] : value.items()) merged[k] = v;
       base.ga = ga::ga_settings_from_json(merged);
+    } else if (key == "algorithm") {
+      const auto algorithm = value.is_string() ? algorithm_from(value.get<std::string>()) : std::nullopt;
+      if (!algorithm) throw std::invalid_argument("config field 'algorithm' must be \"ssga\" or \"cmaes\", got " + value.dump());
+      base.algorithm = *algorithm;
+    } else if (key == "cmaes") {
+      if (!value.is_object()) throw std::invalid_argument("config field 'cmaes' must be an object");
+      if (value.contains("generations"))
+        throw std::invalid_argument("config field 'cmaes.generations' is not a setting: the run length is ga.generations");
+      nlohmann::json merged = ga::to_json(base.cmaes);
+      for (const auto& [k, v] : value.items()) merged[k] = v;
+      base.cmaes = ga::cmaes_settings_from_json(merged);
     } else if (key == "episode") {
       apply_overrides(base.episode, value);
     } else if (key == "trials") {
@@ -109,7 +152,7 @@ Evolution::Evolution(const robot_model::RobotModel& model, EvaluationPool& pool,
                      const std::string& events_path)
     : Evolution(model, pool, settings, events_path, 0, kFnvOffset) {
   for (int r = 0; r < settings_.runs; ++r) {
-    runs_.emplace_back(settings_.ga, problem_.bounds(), settings_.seed + static_cast<std::uint64_t>(r));
+    runs_.push_back(make_optimiser(settings_, problem_.bounds(), settings_.seed + static_cast<std::uint64_t>(r)));
     details_.emplace_back();
     events_.write({{"event", "run"},
                    {"run_id", r},
@@ -220,13 +263,16 @@ Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool
     const EvolutionSettings settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
     if (const std::string why = validate(settings); !why.empty()) throw refuse("its settings: " + why);
     const WalkingProblem problem(settings.episode.genes);
-    std::vector<ga::SteadyStateGa> runs;
-    for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::SteadyStateGa::from_json(state));
+    std::vector<std::unique_ptr<ga::Optimiser>> runs;
+    for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::optimiser_from_json(state));
     if (static_cast<int>(runs.size()) != settings.runs) throw refuse("its runs do not match its settings");
     for (std::size_t r = 0; r < runs.size(); ++r) {
-      if (runs[r].seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
-      if (ga::to_json(runs[r].settings()) != ga::to_json(settings.ga) || runs[r].bounds().lower != problem.bounds().lower ||
-          runs[r].bounds().upper != problem.bounds().upper)
+      if (runs[r]->seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
+      if (std::string(runs[r]->algorithm()) != to_string(settings.algorithm))
+        throw refuse("run " + std::to_string(r) + " is of algorithm " + runs[r]->algorithm() + ", the evolution's is " +
+                     to_string(settings.algorithm));
+      if (runs[r]->to_json().at("settings") != optimiser_settings(settings) ||
+          runs[r]->bounds().lower != problem.bounds().lower || runs[r]->bounds().upper != problem.bounds().upper)
         throw refuse("run " + std::to_string(r) + " has other GA settings or gene bounds than the evolution's");
     }
     std::vector<std::map<long long, nlohmann::json>> details;
@@ -267,7 +313,7 @@ double Evolution::elapsed_s() const { return now_s() - start_s_; }
 
 void Evolution::save_checkpoint() {
   nlohmann::json runs = nlohmann::json::array(), details = nlohmann::json::array();
-  for (const auto& r : runs_) runs.push_back(r.to_json());
+  for (const auto& r : runs_) runs.push_back(r->to_json());
   for (const auto& d : details_) {
     nlohmann::json run = nlohmann::json::object();
     for (const auto& [id, value] : d) run[std::to_string(id)] = value;
@@ -324,7 +370,7 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
   std::vector<EvaluationJob> jobs;
   std::vector<Slot> slots;
   for (std::size_t r = 0; r < run_ids.size(); ++r) {
-    const ga::SteadyStateGa& run = runs_[run_ids[r]];
+    const ga::Optimiser& run = *runs_[run_ids[r]];
     for (std::size_t k = 0; k < genomes[r].size(); ++k) {
       const long long index = run.evaluations() + static_cast<long long>(k);
       Slot slot{r, k, index, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index)), 0, {}};
@@ -372,7 +418,7 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
     fitness[slot.r][slot.k] = result.fitness.total;
     nlohmann::json event = {{"event", "evaluation"},
                             {"run_id", run_id},
-                            {"generation", runs_[run_id].initialised() ? runs_[run_id].generation() + 1 : 0},
+                            {"generation", runs_[run_id]->initialised() ? runs_[run_id]->generation() + 1 : 0},
                             {"index", slot.index},
                             {"seed", std::to_string(slot.seed)}};
     event.update(result_fields(result));
@@ -390,14 +436,10 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
 }
 
 void Evolution::write_generation(int run_id, int replaced) {
-  const ga::SteadyStateGa& run = runs_[run_id];
-  // Keep details only for the current population.
+  const ga::Optimiser& run = *runs_[run_id];
+  // Keep details only for the individuals the optimiser holds.
   std::map<long long, nlohmann::json> kept;
-  double mean = 0;
-  for (const ga::Individual& i : run.population()) {
-    kept[i.id] = details_[run_id].at(i.id);
-    mean += i.fitness;
-  }
+  for (const ga::Individual& i : run.members()) kept[i.id] = details_[run_id].at(i.id);
   details_[run_id] = std::move(kept);
   const ga::Individual& best = run.best();
   const nlohmann::json& d = details_[run_id].at(best.id);
@@ -411,13 +453,13 @@ void Evolution::write_generation(int run_id, int replaced) {
                  {"best_id", best.id},
                  {"best_distance_m", d.at("distance_m")},
                  {"best_fell", d.at("fell")},
-                 {"mean_fitness", mean / static_cast<double>(run.population().size())},
+                 {"mean_fitness", run.mean_fitness()},
                  {"wall_s", elapsed_s()},
                  {"evaluations_per_s", static_cast<double>(evaluations_this_process_) / std::max(1e-9, elapsed_s())}});
 }
 
 void Evolution::write_done(int run_id, EvolutionStatus status) {
-  const ga::SteadyStateGa& run = runs_[run_id];
+  const ga::Optimiser& run = *runs_[run_id];
   nlohmann::json event = {{"event", "done"},
                           {"run_id", run_id},
                           {"status", status == EvolutionStatus::finished ? "finished" : "interrupted"},
@@ -440,8 +482,8 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
     p.generation = settings_.ga.generations;
     p.best_fitness = 1e300;
     for (const auto& r : runs_) {
-      if (!r.finished()) p.generation = std::min(p.generation, r.generation());
-      if (r.initialised()) p.best_fitness = std::min(p.best_fitness, r.best().fitness);
+      if (!r->finished()) p.generation = std::min(p.generation, r->generation());
+      if (r->initialised()) p.best_fitness = std::min(p.best_fitness, r->best().fitness);
     }
     p.generations = settings_.ga.generations;
     p.evaluations = evaluations_this_process_;
@@ -451,14 +493,14 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
 
   std::vector<int> pending;
   for (int r = 0; r < static_cast<int>(runs_.size()); ++r)
-    if (!runs_[r].initialised()) pending.push_back(r);
+    if (!runs_[r]->initialised()) pending.push_back(r);
   if (!pending.empty()) {
     std::vector<std::vector<std::vector<double>>> genomes;
-    for (int r : pending) genomes.push_back(runs_[r].initial_genomes());
+    for (int r : pending) genomes.push_back(runs_[r]->initial_genomes());
     std::vector<std::vector<double>> fitness;
     evaluate_and_record(pending, genomes, fitness);
     for (std::size_t i = 0; i < pending.size(); ++i) {
-      runs_[pending[i]].set_initial(genomes[i], fitness[i]);
+      runs_[pending[i]]->set_initial(genomes[i], fitness[i]);
       write_generation(pending[i], 0);
     }
     save_checkpoint();
@@ -468,18 +510,18 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
   for (;;) {
     std::vector<int> active;
     for (int r = 0; r < static_cast<int>(runs_.size()); ++r)
-      if (!runs_[r].finished()) active.push_back(r);
+      if (!runs_[r]->finished()) active.push_back(r);
     if (active.empty()) break;
     if (stopped()) {
       for (int r : active) write_done(r, EvolutionStatus::interrupted);
       return EvolutionStatus::interrupted;
     }
     std::vector<std::vector<std::vector<double>>> offspring;
-    for (int r : active) offspring.push_back(runs_[r].make_offspring());
+    for (int r : active) offspring.push_back(runs_[r]->make_offspring());
     std::vector<std::vector<double>> fitness;
     evaluate_and_record(active, offspring, fitness);
     for (std::size_t i = 0; i < active.size(); ++i) {
-      const int replaced = runs_[active[i]].insert(offspring[i], fitness[i]);
+      const int replaced = runs_[active[i]]->insert(offspring[i], fitness[i]);
       write_generation(active[i], replaced);
     }
     save_checkpoint();

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +18,21 @@
 #include "evaluator/evolution/events.hpp"
 #include "evaluator/evolution/trials.hpp"
 #include "evaluator/pool/pool.hpp"
+#include "ga/cmaes.hpp"
 #include "ga/ssga.hpp"
 
 namespace eros::evaluator {
 
+/// Which optimiser a run uses: the paper's steady-state GA, or CMA-ES (ga/cmaes.hpp).
+enum class Algorithm { ssga, cmaes };
+const char* to_string(Algorithm algorithm);
+std::optional<Algorithm> algorithm_from(const std::string& name);
+
 struct EvolutionSettings {
-  ga::GaSettings ga;           ///< the paper's defaults: population 16, 500 generations, λ = 1
+  Algorithm algorithm = Algorithm::ssga;
+  ga::GaSettings ga;           ///< the paper's defaults: population 16, 500 generations, λ = 1; its
+                               ///< `generations` is the run length for either algorithm
+  ga::CmaesSettings cmaes;     ///< λ (0: 4 + 3 ln n) and σ0; its generations are ga.generations
   EpisodeSettings episode;     ///< 9 s episodes, ε = 0.3, 0.3, 0.7; its `genes` make the walking problem
   std::uint64_t seed = 1;      ///< run r uses seed + r
   int runs = 1;
@@ -30,8 +41,8 @@ struct EvolutionSettings {
 
 std::string validate(const EvolutionSettings& settings);
 nlohmann::json to_json(const EvolutionSettings& settings);
-/// A config file: {"seed": .., "runs": .., "ga": {...}, "episode": {...}, "trials": {...}}; unknown fields
-/// are rejected. Applied on top of `base`.
+/// A config file: {"seed": .., "runs": .., "algorithm": "ssga"|"cmaes", "ga": {...}, "cmaes": {...},
+/// "episode": {...}, "trials": {...}}; unknown fields are rejected. Applied on top of `base`.
 EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config);
 
 /// A seed written as decimal digits (events and configs carry seeds as text): throws
@@ -77,7 +88,9 @@ class Evolution {
   /// generation in flight is finished, checkpointed, and the runs end "interrupted").
   EvolutionStatus run(const std::atomic<bool>* stop = nullptr,
                       const std::function<void(const EvolutionProgress&)>& progress = {});
-  const std::vector<ga::SteadyStateGa>& runs() const { return runs_; }
+  const std::vector<std::unique_ptr<ga::Optimiser>>& runs() const { return runs_; }
+  /// Genomes one generation of one run evaluates (SSGA: offspring; CMA-ES: λ).
+  int batch_size() const { return runs_.front()->batch_size(); }
 
  private:
   Evolution(const robot_model::RobotModel& model, EvaluationPool& pool, const EvolutionSettings& settings,
@@ -96,7 +109,7 @@ class Evolution {
   EvolutionSettings settings_;  ///< checked before events_ opens its file
   WalkingProblem problem_;
   EventWriter events_;
-  std::vector<ga::SteadyStateGa> runs_;
+  std::vector<std::unique_ptr<ga::Optimiser>> runs_;
   /// Result fields of the current population members, per run, by individual id.
   std::vector<std::map<long long, nlohmann::json>> details_;
   /// What the last checkpoint covers of the events file (at first: the run events, which

@@ -2,6 +2,8 @@
 // What the evolution tests share: a run stopped after some generations and resumed.
 
 #include <atomic>
+#include <fstream>
+#include <vector>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -10,6 +12,15 @@
 #include "tests/test_support.hpp"
 
 namespace eros::test {
+
+/// The events of a file, without their timing and execution fields.
+inline std::vector<nlohmann::json> read_events_without_timing(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) out.push_back(evaluator::without_timing(nlohmann::json::parse(line)));
+  return out;
+}
 
 /// Runs `settings` into `path`, stops it after `generations` generations, resumes it to its end.
 inline void run_interrupted_then_resumed(const evaluator::EvolutionSettings& settings, const std::string& path,

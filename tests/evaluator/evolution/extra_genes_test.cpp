@@ -15,13 +15,8 @@ using namespace eros;
 
 namespace {
 
-std::vector<nlohmann::json> read_events(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<nlohmann::json> out;
-  std::string line;
-  while (std::getline(in, line)) out.push_back(evaluator::without_timing(nlohmann::json::parse(line)));
-  return out;
-}
+using eros::test::read_events_without_timing;
+const auto read_events = read_events_without_timing;
 
 evaluator::EvolutionSettings extended() {
   return evaluator::apply_config(evaluator::EvolutionSettings{}, nlohmann::json::parse(R"({

@@ -1,0 +1,88 @@
+#pragma once
+// What the evolution asks of an optimiser, whichever it is (the paper's SSGA, CMA-ES): a
+// first batch of genomes, then batches of offspring, each told its fitness values (lower is
+// better) in order; the best so far; and its whole state as JSON for checkpoints. An
+// optimiser draws only from its own seeded stream, so a run is a function of its seed and
+// the fitness values it is told.
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace eros::ga {
+
+/// The box a genome lives in: one [lower, upper] per gene.
+struct Bounds {
+  std::vector<double> lower, upper;
+  std::size_t dimension() const { return lower.size(); }
+};
+std::string validate(const Bounds& bounds);
+
+struct Individual {
+  std::vector<double> genome;
+  double fitness = 0;
+  long long id = 0;  ///< evaluation index within the run
+};
+
+class Optimiser {
+ public:
+  virtual ~Optimiser() = default;
+
+  virtual const char* algorithm() const = 0;  ///< "ssga" or "cmaes"
+  virtual const Bounds& bounds() const = 0;
+  virtual std::uint64_t seed() const = 0;
+  virtual int generation() const = 0;        ///< 0 until the first batch is in
+  virtual int generations() const = 0;       ///< how many the run makes after the first batch
+  virtual long long evaluations() const = 0;
+  virtual int batch_size() const = 0;        ///< genomes per generation (SSGA: λ offspring; CMA-ES: λ)
+  virtual bool initialised() const = 0;
+  bool finished() const { return initialised() && generation() >= generations(); }
+
+  /// The best individual so far (after the first batch).
+  virtual const Individual& best() const = 0;
+  /// The individuals the optimiser holds now (the SSGA's population; CMA-ES's last batch and
+  /// its best so far): the evolution keeps their details.
+  virtual std::vector<Individual> members() const = 0;
+  /// The mean fitness of the current population (CMA-ES: of the last batch).
+  virtual double mean_fitness() const = 0;
+
+  virtual std::vector<std::vector<double>> initial_genomes() = 0;
+  virtual void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) = 0;
+  virtual std::vector<std::vector<double>> make_offspring() = 0;
+  /// Takes the offspring's fitness; counts one generation. Returns how many improved the
+  /// population (SSGA: replaced an individual; CMA-ES: beat the best so far).
+  virtual int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) = 0;
+
+  virtual nlohmann::json to_json() const = 0;
+  virtual std::unique_ptr<Optimiser> clone() const = 0;
+};
+
+/// An individual as a checkpoint holds it, and back: its genome within `bounds`, its fitness
+/// a number, its id one of the `evaluations` made so far; throws std::invalid_argument.
+nlohmann::json to_json(const Individual& individual);
+Individual individual_from_json(const nlohmann::json& j, const Bounds& bounds, long long evaluations);
+
+/// What every optimiser's state holds: its settings, bounds, seed, stream and counters.
+nlohmann::json common_state(const Optimiser& optimiser, nlohmann::json settings, const std::array<std::uint64_t, 4>& stream);
+
+/// A state's counters, checked: `generation` in [0, generations] and `evaluations` the
+/// `first_batch + generation × batch` it must be after that many generations. Returns them.
+struct Counters {
+  int generation;
+  long long evaluations;
+};
+Counters counters_from_json(const nlohmann::json& state, int generations, long long first_batch, long long batch);
+
+/// An optimiser from its to_json() (a checkpoint's): every field range-checked; throws
+/// std::invalid_argument naming what is wrong.
+std::unique_ptr<Optimiser> optimiser_from_json(const nlohmann::json& state);
+
+/// Non-finite fitness (never expected from the pool) ranks as the worst.
+inline double rank_value(double fitness) { return std::isfinite(fitness) ? fitness : 1e300; }
+
+}  // namespace eros::ga
