@@ -12,8 +12,8 @@ SPEC.json (see scripts/examples/sweep_small.json):
      "grid": {"ga.population": [8, 16], "episode.fitness.epsilon_velocity": [0.7, 1.0], "seed": [1, 2]},
      "points": [{"ga.offspring": 2}, ...],        # instead of, or as well as, "grid"
      "threads_per_point": 1}
-Keys are dotted paths into the config ("seed", "runs", "ga.<field>", "episode.<section>.<field>",
-"trials.<field>", the names of docs/evolution.md and docs/controller.md). The grid is the product of its lists.
+Keys are dotted paths into the config ("seed", "runs", "algorithm", "ga.<field>", "cmaes.<field>",
+"episode.<section>.<field>", "trials.<field>", the names of docs/evolution.md and docs/controller.md). The grid is the product of its lists.
 
 DIR gets points/NNN.config.json and points/NNN.jsonl (the events, docs/events.md) per point,
 summary.csv, summary.json and summary.png (best fitness per point, and the fitness curves).
@@ -46,11 +46,11 @@ def fail(message):
 
 def set_path(config, path, value):
     parts = path.split(".")
-    if parts[0] not in ("seed", "runs", "ga", "episode", "trials"):
-        fail(f"unknown parameter '{path}': it must start with seed, runs, ga., episode. or trials.")
-    if parts[0] in ("seed", "runs") and len(parts) != 1:
-        fail(f"'{path}': seed and runs have no fields")
-    if parts[0] in ("ga", "episode", "trials") and len(parts) < 2:
+    if parts[0] not in ("seed", "runs", "algorithm", "ga", "cmaes", "episode", "trials"):
+        fail(f"unknown parameter '{path}': it must be seed, runs or algorithm, or start with ga., cmaes., episode. or trials.")
+    if parts[0] in ("seed", "runs", "algorithm") and len(parts) != 1:
+        fail(f"'{path}': seed, runs and algorithm have no fields")
+    if parts[0] in ("ga", "cmaes", "episode", "trials") and len(parts) < 2:
         fail(f"'{path}': name a field, e.g. ga.population")
     node = config
     for part in parts[:-1]:

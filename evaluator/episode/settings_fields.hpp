@@ -135,7 +135,7 @@ void fields(DisturbanceSettings& s, V&& visit) {
   visit("push_count", s.push_count, "pushes per episode (0: none)");
   visit("push_force_n", s.push_force_n, "N: horizontal push on the torso's centre of mass");
   visit("push_duration_s", s.push_duration_s, "s: length of each push");
-  visit("push_start_s", s.push_start_s, "s: pushes start after this");
+  visit("push_start_s", s.push_start_s, "s: pushes start after this (with pushes, an episode lasts at least push_start_s + push_duration_s)");
   visit("tilt_noise_rad", s.tilt_noise_rad, "rad: standard deviation of the noise on pitch and roll");
   visit("rate_noise_rad_s", s.rate_noise_rad_s, "rad/s: on the gyro");
   visit("sole_noise_n", s.sole_noise_n, "N: on each sole force sensor");

@@ -3,7 +3,8 @@
 
 - the events of `mpirun -n 3 eros evolve --backend mpi` equal those of `eros evolve
   --threads 2` apart from timing fields, for one offspring, eight offspring and three runs
-  (and with two ranks of two threads); with one offspring it warns that a slot stays idle;
+  (and with two ranks of two threads), and for CMA-ES on a genome with an extra gene and two
+  trials per evaluation; with one offspring it warns that a slot stays idle;
 - a worker or the driver killed with SIGKILL mid-run: the job exits non-zero, and
   `mpirun ... --resume` ends with the events of the unbroken run;
 - a hung worker (SIGSTOP) ends the job within its --peer-timeout, with a message;
@@ -76,11 +77,18 @@ def wait_for(condition, seconds, what):
 
 
 def check_identity(eros, work, config):
+    # CMA-ES on a genome with an extra gene, each evaluation two trials on uneven ground.
+    extended = os.path.join(work, "extended.json")
+    with open(extended, "w") as f:
+        json.dump({"episode": {"seconds": 2.0, "genes": {"extra": [{"path": "walking.knee_gain", "min": 0.05, "max": 0.35}]}},
+                   "trials": {"count": 2, "terrain_seed": True, "roughness_m": [0.0, 0.003]}}, f)
     for label, extra, n, threads in (("one offspring", ["--offspring", "1"], 3, []),
                                      ("eight offspring", ["--offspring", "8"], 3, []),
                                      ("three runs", ["--runs", "3"], 3, []),
-                                     ("three runs, 2 ranks of 2 threads", ["--runs", "3"], 2, ["--threads", "2"])):
-        common = ["evolve", "--seed", "4", "--generations", "4", "--population", "8", "--config", config] + extra
+                                     ("three runs, 2 ranks of 2 threads", ["--runs", "3"], 2, ["--threads", "2"]),
+                                     ("CMA-ES, an extra gene, trials", ["--algorithm", "cmaes"], 3, [])):
+        common = ["evolve", "--seed", "4", "--generations", "4", "--population", "8",
+                  "--config", extended if extra[0] == "--algorithm" else config] + extra
         reference = os.path.join(work, "threads.jsonl")
         done = run([eros] + common + ["--threads", "2", "--out", reference, "--overwrite"])
         if done.returncode != 0:
