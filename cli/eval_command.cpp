@@ -36,13 +36,43 @@ std::vector<double> parse_genome(const std::string& text, const std::vector<std:
   return genes;
 }
 
+// A genome file, {"genome": [...], "episode": {...}} (name and episode optional): its genes,
+// and the episode settings it was made for (its extra genes, say) applied to `settings`.
+std::vector<double> read_genome_file(const std::string& path, evaluator::EpisodeSettings& settings) {
+  const std::string where = "--genome @" + path;
+  nlohmann::json file;
+  try {
+    file = nlohmann::json::parse(read_input_file(path, "--genome"));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(where + ": not valid JSON: " + e.what());
+  }
+  if (!file.is_object() || !file.contains("genome") || !file["genome"].is_array())
+    throw UsageError(where + ": expected an object {\"genome\": [numbers], \"episode\": {settings}}");
+  for (const auto& [key, value] : file.items())
+    if (key != "genome" && key != "episode" && key != "name") throw UsageError(where + ": unknown field '" + key + "'");
+  std::vector<double> genes;
+  for (const auto& g : file["genome"]) {
+    if (!g.is_number()) throw UsageError(where + ": gene " + std::to_string(genes.size() + 1) + " is not a number");
+    genes.push_back(g.get<double>());
+  }
+  if (file.contains("episode")) {
+    try {
+      evaluator::apply_overrides(settings, file["episode"]);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(where + ": episode: " + e.what());
+    }
+  }
+  return genes;
+}
+
 }  // namespace
 
 int eval_command(int argc, char** argv) {
   cxxopts::Options options("eros eval", "Run one walking episode and print one JSON line");
   options.add_options()
-      ("genome", "S1..S7 and any extra genes of genes.extra, comma-separated (default: the project's default "
-       "walking genome, extra genes at their settings' values)", cxxopts::value<std::string>())
+      ("genome", "S1..S7 and any extra genes of genes.extra, comma-separated, or @FILE: a JSON genome file "
+       "{\"genome\": [...], \"episode\": {settings it was made for}}, whose settings apply before --settings and "
+       "--seconds (default: the project's default walking genome, extra genes at their settings' values)", cxxopts::value<std::string>())
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
       ("sls", "Stability learning system: on or off (default off; docs/sls.md)", cxxopts::value<std::string>())
       ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
@@ -70,7 +100,10 @@ int eval_command(int argc, char** argv) {
   }
 
   evaluator::EpisodeSettings settings;
-  settings.seconds = number_option(args, "seconds");
+  std::optional<std::vector<double>> genome_from_file;
+  const std::string genome_text = args.count("genome") ? string_option(args, "genome") : std::string();
+  if (!genome_text.empty() && genome_text[0] == '@') genome_from_file = read_genome_file(genome_text.substr(1), settings);
+  if (!genome_from_file || args.count("seconds")) settings.seconds = number_option(args, "seconds");
   settings.world = world_settings(args, settings.world);
   settings.servos = servo_settings(args, settings.servos);
   apply_settings_option(args, settings);
@@ -82,7 +115,7 @@ int eval_command(int argc, char** argv) {
   evaluator::Genome genome = evaluator::default_genome(settings);
   if (args.count("genome")) {
     const evaluator::WalkingProblem problem(settings.genes);
-    genome = parse_genome(string_option(args, "genome"), problem.names());
+    genome = genome_from_file ? *genome_from_file : parse_genome(genome_text, problem.names());
     if (const std::string why = problem.check(genome); !why.empty())
       throw UsageError("--genome: " + why);
   }

@@ -265,6 +265,36 @@ TEST_CASE("eros eval prints one walk with every field", "[e2e]") {
   CHECK(last["angle_rad"].size() == 18);
 }
 
+TEST_CASE("eros eval takes extra genes, and a genome file with the settings it was made for", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string genes = R"({"genes":{"extra":[{"path":"walking.knee_gain","min":0.05,"max":0.35}]}})";
+  const std::string genome = "1.546,1.230,1.901,1.676,2.158,1.390,1.120,0.3";
+  const Run listed = run("eval --seconds 2 --settings '" + genes + "' --genome " + genome);
+  REQUIRE(listed.exit_code == 0);
+  const auto a = nlohmann::json::parse(listed.out);
+  CHECK(a["genome"].size() == 8);
+  const std::string file = dir.file("genome.json");
+  std::ofstream(file) << R"({"name": "knee 0.3", "genome": [1.546,1.230,1.901,1.676,2.158,1.390,1.120,0.3], "episode": )"
+                      << genes << "}";
+  const Run from_file = run("eval --seconds 2 --genome @" + file);
+  REQUIRE(from_file.exit_code == 0);
+  const auto b = nlohmann::json::parse(from_file.out);
+  CHECK(b["distance_m"] == a["distance_m"]);
+  CHECK(b["fitness"] == a["fitness"]);
+  // The file's settings come first: --settings and --seconds go on top of them.
+  const Run rough = run("eval --seconds 3 --genome @" + file + R"( --settings '{"terrain":{"roughness_m":0.002,"seed":5}}')");
+  REQUIRE(rough.exit_code == 0);
+  CHECK(nlohmann::json::parse(rough.out)["sim_seconds"].get<double>() == Approx(3.0).margin(0.01));
+  // Without the genes' settings, the 8-gene genome does not fit.
+  const Run bare = run("eval --seconds 2 --genome " + genome);
+  CHECK(bare.exit_code == 2);
+  CHECK_THAT(bare.err, Catch::Contains("genome must have 7 genes"));
+  std::ofstream(dir.file("bad.json")) << R"({"genome": [1, 2], "colour": "red"})";
+  const Run bad = run("eval --genome @" + dir.file("bad.json"));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("unknown field 'colour'"));
+}
+
 TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick", "[e2e]") {
   const TempDir dir("eros_cli_test");
   const std::string trace_path = dir.file("trace.jsonl");
