@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/common.hpp"
+#include "cli/genome_source.hpp"
 #include "evaluator/episode/episode.hpp"
 #include "evaluator/episode/genome_settings.hpp"
 #include "evaluator/episode/result_json.hpp"
@@ -36,35 +37,6 @@ std::vector<double> parse_genome(const std::string& text, const std::vector<std:
   return genes;
 }
 
-// A genome file, {"genome": [...], "episode": {...}} (name and episode optional): its genes,
-// and the episode settings it was made for (its extra genes, say) applied to `settings`.
-std::vector<double> read_genome_file(const std::string& path, evaluator::EpisodeSettings& settings) {
-  const std::string where = "--genome @" + path;
-  nlohmann::json file;
-  try {
-    file = nlohmann::json::parse(read_input_file(path, "--genome"));
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(where + ": not valid JSON: " + e.what());
-  }
-  if (!file.is_object() || !file.contains("genome") || !file["genome"].is_array())
-    throw UsageError(where + ": expected an object {\"genome\": [numbers], \"episode\": {settings}}");
-  for (const auto& [key, value] : file.items())
-    if (key != "genome" && key != "episode" && key != "name") throw UsageError(where + ": unknown field '" + key + "'");
-  std::vector<double> genes;
-  for (const auto& g : file["genome"]) {
-    if (!g.is_number()) throw UsageError(where + ": gene " + std::to_string(genes.size() + 1) + " is not a number");
-    genes.push_back(g.get<double>());
-  }
-  if (file.contains("episode")) {
-    try {
-      evaluator::apply_overrides(settings, file["episode"]);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(where + ": episode: " + e.what());
-    }
-  }
-  return genes;
-}
-
 }  // namespace
 
 int eval_command(int argc, char** argv) {
@@ -73,6 +45,10 @@ int eval_command(int argc, char** argv) {
       ("genome", "S1..S7 and any extra genes of genes.extra, comma-separated, or @FILE: a JSON genome file "
        "{\"genome\": [...], \"episode\": {settings it was made for}}, whose settings apply before --settings and "
        "--seconds (default: the project's default walking genome, extra genes at their settings' values)", cxxopts::value<std::string>())
+      ("from", "Replay the best of an `eros evolve` events file with its run's own episode settings "
+       "(before --settings and --seconds)", cxxopts::value<std::string>())
+      ("run", "With --from: which run (default 0)", cxxopts::value<std::string>())
+      ("generation", "With --from: the best of this generation (default: the run's last)", cxxopts::value<std::string>())
       ("seconds", "Episode length (s)", cxxopts::value<std::string>()->default_value("9"))
       ("sls", "Stability learning system: on or off (default off; docs/sls.md)", cxxopts::value<std::string>())
       ("trace", "Write one JSON line per control tick to FILE", cxxopts::value<std::string>())
@@ -103,6 +79,19 @@ int eval_command(int argc, char** argv) {
   std::optional<std::vector<double>> genome_from_file;
   const std::string genome_text = args.count("genome") ? string_option(args, "genome") : std::string();
   if (!genome_text.empty() && genome_text[0] == '@') genome_from_file = read_genome_file(genome_text.substr(1), settings);
+  if (args.count("from")) {
+    if (args.count("genome")) throw UsageError("--from replays a run's best: drop --genome");
+    const int run = args.count("run") ? integer_option(args, "run") : 0;
+    if (run < 0) throw UsageError("--run must be 0 or more");
+    const std::optional<int> generation =
+        args.count("generation") ? std::optional<int>(integer_option(args, "generation")) : std::nullopt;
+    const BestOfRun best = read_best_of_run(string_option(args, "from"), run, generation, settings);
+    genome_from_file = best.genome;
+    std::cerr << "eros eval: the best of run " << run << ", generation " << best.generation << " of '"
+              << string_option(args, "from") << "'\n";
+  } else if (args.count("run") || args.count("generation")) {
+    throw UsageError("--run and --generation go with --from");
+  }
   if (!genome_from_file || args.count("seconds")) settings.seconds = number_option(args, "seconds");
   settings.world = world_settings(args, settings.world);
   settings.servos = servo_settings(args, settings.servos);
@@ -113,7 +102,7 @@ int eval_command(int argc, char** argv) {
   const robot_model::RobotModel model = load_model(args);
   // The genome's extra genes (genes.extra), if any, are settings: the episode is built from them.
   evaluator::Genome genome = evaluator::default_genome(settings);
-  if (args.count("genome")) {
+  if (genome_from_file || args.count("genome")) {
     const evaluator::WalkingProblem problem(settings.genes);
     genome = genome_from_file ? *genome_from_file : parse_genome(genome_text, problem.names());
     if (const std::string why = problem.check(genome); !why.empty())

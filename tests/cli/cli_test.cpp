@@ -295,6 +295,46 @@ TEST_CASE("eros eval takes extra genes, and a genome file with the settings it w
   CHECK_THAT(bad.err, Catch::Contains("unknown field 'colour'"));
 }
 
+TEST_CASE("eros eval --from replays a run's best with the run's own settings", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string config = dir.file("config.json"), events = dir.file("events.jsonl");
+  std::ofstream(config) << R"({"ga": {"population": 4, "generations": 2}, "runs": 2,
+    "episode": {"seconds": 0.6, "genes": {"extra": [{"path": "walking.knee_gain", "min": 0.05, "max": 0.35}]}}})";
+  REQUIRE(run("evolve --threads 2 --config " + config + " --out " + events).exit_code == 0);
+  std::map<std::pair<int, long long>, nlohmann::json> evaluations;
+  nlohmann::json last_of_run1, generation1_of_run0;
+  std::ifstream in(events);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto e = nlohmann::json::parse(line);
+    if (e["event"] == "evaluation") evaluations[{e["run_id"].get<int>(), e["index"].get<long long>()}] = e;
+    if (e["event"] == "generation" && e["run_id"] == 1) last_of_run1 = e;
+    if (e["event"] == "generation" && e["run_id"] == 0 && e["generation"] == 1) generation1_of_run0 = e;
+  }
+  const Run best = run("eval --from " + events + " --run 1");
+  REQUIRE(best.exit_code == 0);
+  CHECK_THAT(best.err, Catch::Contains("the best of run 1, generation 2"));
+  const auto replay = nlohmann::json::parse(best.out);
+  const auto& recorded = evaluations.at({1, last_of_run1["best_id"].get<long long>()});
+  CHECK(replay["genome"] == recorded["genome"]);
+  CHECK(replay["distance_m"] == recorded["distance_m"]);
+  CHECK(replay["fitness"] == recorded["fitness"]);
+  CHECK(replay["sim_seconds"].get<double>() == Approx(0.6).margin(0.01));  // the run's episode length
+  const Run earlier = run("eval --from " + events + " --generation 1");
+  REQUIRE(earlier.exit_code == 0);
+  CHECK(nlohmann::json::parse(earlier.out)["genome"] == generation1_of_run0["best_genome"]);
+  for (const auto& [arguments, says] : std::vector<std::pair<std::string, std::string>>{
+           {"eval --from " + events + " --run 5", "no run event for run 5"},
+           {"eval --from " + events + " --generation 9", "has no generation 9"},
+           {"eval --from " + events + " --genome 1,1,1,1,1,1,1", "drop --genome"},
+           {"eval --run 1", "go with --from"},
+           {"eval --from " + dir.file("none.jsonl"), "does not exist"}}) {
+    const Run r = run(arguments);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(says));
+  }
+}
+
 TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick", "[e2e]") {
   const TempDir dir("eros_cli_test");
   const std::string trace_path = dir.file("trace.jsonl");

@@ -1,0 +1,76 @@
+#include "cli/genome_source.hpp"
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/common.hpp"
+#include "evaluator/episode/settings_json.hpp"
+
+namespace eros::cli {
+
+// A genome file, {"genome": [...], "episode": {...}} (name and episode optional): its genes,
+// and the episode settings it was made for (its extra genes, say) applied to `settings`.
+std::vector<double> read_genome_file(const std::string& path, evaluator::EpisodeSettings& settings) {
+  const std::string where = "--genome @" + path;
+  nlohmann::json file;
+  try {
+    file = nlohmann::json::parse(read_input_file(path, "--genome"));
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(where + ": not valid JSON: " + e.what());
+  }
+  if (!file.is_object() || !file.contains("genome") || !file["genome"].is_array())
+    throw UsageError(where + ": expected an object {\"genome\": [numbers], \"episode\": {settings}}");
+  for (const auto& [key, value] : file.items())
+    if (key != "genome" && key != "episode" && key != "name") throw UsageError(where + ": unknown field '" + key + "'");
+  std::vector<double> genes;
+  for (const auto& g : file["genome"]) {
+    if (!g.is_number()) throw UsageError(where + ": gene " + std::to_string(genes.size() + 1) + " is not a number");
+    genes.push_back(g.get<double>());
+  }
+  if (file.contains("episode")) {
+    try {
+      evaluator::apply_overrides(settings, file["episode"]);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(where + ": episode: " + e.what());
+    }
+  }
+  return genes;
+}
+
+
+BestOfRun read_best_of_run(const std::string& events_path, int run, std::optional<int> generation,
+                           evaluator::EpisodeSettings& settings) {
+  const std::string where = "--from '" + events_path + "'";
+  read_input_file(events_path, "--from");  // exists, a regular file, readable
+  std::ifstream in(events_path, std::ios::binary);
+  std::optional<nlohmann::json> run_event, chosen;
+  std::string line;
+  long long line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    nlohmann::json event;
+    try {
+      event = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception&) {
+      if (in.eof()) break;  // the last line of a run still being written
+      throw UsageError(where + ": line " + std::to_string(line_number) + " is not JSON (not an eros events file?)");
+    }
+    if (!event.is_object() || event.value("run_id", -1) != run) continue;
+    const std::string kind = event.value("event", std::string());
+    if (kind == "run") run_event = event;
+    if (kind == "generation" && (!generation || event.value("generation", -1) == *generation)) chosen = event;
+  }
+  if (!run_event) throw UsageError(where + ": no run event for run " + std::to_string(run) + " (--run)");
+  if (!chosen)
+    throw UsageError(where + ": run " + std::to_string(run) + " has no generation" +
+                     (generation ? " " + std::to_string(*generation) + " (--generation)" : std::string(" yet")));
+  try {
+    evaluator::apply_overrides(settings, run_event->at("settings").at("episode"));
+    return {chosen->at("best_genome").get<std::vector<double>>(), chosen->at("generation").get<int>()};
+  } catch (const std::exception& e) {
+    throw UsageError(where + ": its run event or generation is not usable: " + e.what());
+  }
+}
+
+}  // namespace eros::cli

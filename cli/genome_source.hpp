@@ -1,0 +1,27 @@
+#pragma once
+// Where `eros eval` takes a genome from besides --genome's list: a genome file, or the best
+// of an evolution's events, each with the episode settings it was made for.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluator/episode/episode.hpp"
+
+namespace eros::cli {
+
+/// A genome file {"genome": [...], "episode": {...}} (name and episode optional): its genes;
+/// the episode settings it holds are applied to `settings`. Throws UsageError.
+std::vector<double> read_genome_file(const std::string& path, evaluator::EpisodeSettings& settings);
+
+/// The best individual of run `run` of an `eros evolve` events file (of generation
+/// `generation`, else the run's last), with that run's episode settings applied to
+/// `settings`. Throws UsageError naming what is missing.
+struct BestOfRun {
+  std::vector<double> genome;
+  int generation = 0;
+};
+BestOfRun read_best_of_run(const std::string& events_path, int run, std::optional<int> generation,
+                           evaluator::EpisodeSettings& settings);
+
+}  // namespace eros::cli
