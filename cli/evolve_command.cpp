@@ -47,7 +47,10 @@ int evolve_command(int argc, char** argv) {
       ("out", "Events file (JSON lines); its checkpoint is OUT.checkpoint.json",
        cxxopts::value<std::string>()->default_value("evolution.jsonl"))
       ("resume", "Continue the evolution of this events file from its checkpoint", cxxopts::value<std::string>())
-      ("overwrite", "Replace an existing events file (without it, an existing --out is refused)");
+      ("overwrite", "Replace an existing events file (without it, an existing --out is refused)")
+      ("progress-every", "When stderr is not a terminal, a progress line every this many seconds (on a terminal "
+       "one line refreshes)", cxxopts::value<std::string>()->default_value("30"))
+      ("quiet", "No progress on stderr");
   add_backend_options(options);
   add_model_options(options);
   cxxopts::ParseResult args;
@@ -128,16 +131,26 @@ int evolve_command(int argc, char** argv) {
               << per_generation << " episode(s) (" << evolution.batch_size() << " per run x --runs "
               << evolution.settings().runs << " x " << evolution.settings().trials.count << " trials): " << backend.evaluation_threads() - per_generation
               << " of them stay idle; raise --offspring (ssga), --population (cmaes) or --runs to use them (docs/scaling.md)\n";
+  const bool quiet = args.count("quiet") > 0;
+  const double progress_every_s = number_option(args, "progress-every");
+  if (!(progress_every_s > 0)) throw UsageError("--progress-every must be a positive number of seconds");
+  double last_line_s = 0;
   const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
-    if (!terminal) return;
+    const bool last = p.generation >= p.generations;
+    if (quiet || (!terminal && !last && p.elapsed_s - last_line_s < progress_every_s && p.generation > 0)) return;
+    last_line_s = p.elapsed_s;
     const double rate = p.evaluations / std::max(1e-9, p.elapsed_s);
     const double left = p.generations - p.generation;
     const double eta = rate > 0 ? left * static_cast<double>(per_generation) / rate : 0;  // rate counts episodes
-    std::cerr << "\reros evolve: generation " << p.generation << "/" << p.generations << "  best "
-              << p.best_fitness << "  " << rate << " evaluations/s  ETA " << duration_text(eta) << "   "
-              << std::flush;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "eros evolve: generation %d/%d  %.1f episodes/s  best %.4f (%.2f m)  mean %.4f  elapsed %s  ETA %s",
+                  p.generation, p.generations, rate, p.best_fitness, p.best_distance_m, p.mean_fitness,
+                  duration_text(p.elapsed_s).c_str(), duration_text(eta).c_str());
+    if (terminal) std::cerr << '\r' << line << "   " << std::flush;
+    else std::cerr << line << std::endl;
   });
-  if (terminal) std::cerr << '\n';
+  if (terminal && !quiet) std::cerr << '\n';
   if (status == evaluator::EvolutionStatus::interrupted) {
     std::cerr << "eros evolve: interrupted; checkpoint written, continue with --resume " << out << '\n';
     return 130;

@@ -481,10 +481,20 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
     EvolutionProgress p;
     p.generation = settings_.ga.generations;
     p.best_fitness = 1e300;
-    for (const auto& r : runs_) {
-      if (!r->finished()) p.generation = std::min(p.generation, r->generation());
-      if (r->initialised()) p.best_fitness = std::min(p.best_fitness, r->best().fitness);
+    double mean_sum = 0;
+    int initialised = 0;
+    for (std::size_t r = 0; r < runs_.size(); ++r) {
+      const ga::Optimiser& run = *runs_[r];
+      if (!run.finished()) p.generation = std::min(p.generation, run.generation());
+      if (!run.initialised()) continue;
+      ++initialised;
+      mean_sum += run.mean_fitness();
+      if (run.best().fitness < p.best_fitness) {
+        p.best_fitness = run.best().fitness;
+        p.best_distance_m = details_[r].at(run.best().id).at("distance_m").get<double>();
+      }
     }
+    p.mean_fitness = initialised > 0 ? mean_sum / initialised : 0.0;
     p.generations = settings_.ga.generations;
     p.evaluations = evaluations_this_process_;
     p.elapsed_s = elapsed_s();

@@ -53,6 +53,8 @@ struct EvolutionProgress {
   int generation = 0;           ///< of the slowest unfinished run
   int generations = 0;
   double best_fitness = 0;      ///< best over all runs
+  double best_distance_m = 0;   ///< that individual's distance
+  double mean_fitness = 0;      ///< the populations' mean fitness, averaged over the runs
   long long evaluations = 0;    ///< this process
   double elapsed_s = 0;
 };

@@ -495,6 +495,22 @@ TEST_CASE("eros evolve on SIGINT finishes the generation, says interrupted, exit
   CHECK(events_without_timing(path) == events_without_timing(dir.file("unbroken.jsonl")));
 }
 
+TEST_CASE("eros evolve shows progress on a stderr that is not a terminal, and --quiet silences it", "[e2e]") {
+  const TempDir dir("eros_cli_test");
+  const std::string config = dir.file("config.json");
+  std::ofstream(config) << R"({"episode": {"seconds": 0.3}})";
+  const std::string common = "evolve --threads 2 --population 4 --generations 3 --config " + config + " --overwrite --out ";
+  const Run shown = run(common + dir.file("a.jsonl"));
+  REQUIRE(shown.exit_code == 0);
+  CHECK_THAT(shown.err, Catch::Contains("eros evolve: generation 0/3") && Catch::Contains("generation 3/3") &&
+                            Catch::Contains("episodes/s") && Catch::Contains("best ") && Catch::Contains("mean ") &&
+                            Catch::Contains("ETA"));
+  const Run quiet = run(common + dir.file("b.jsonl") + " --quiet");
+  REQUIRE(quiet.exit_code == 0);
+  CHECK(quiet.err.empty());
+  CHECK(run(common + dir.file("c.jsonl") + " --progress-every 0").exit_code == 2);
+}
+
 TEST_CASE("eros evolve rejects bad arguments", "[e2e]") {
   const std::pair<const char*, const char*> cases[] = {
       {"evolve --generations -3", "generations"},
