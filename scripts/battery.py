@@ -41,6 +41,7 @@ import math
 import os
 import subprocess
 import sys
+import textwrap
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -247,7 +248,7 @@ def heatmaps(report, path):
     plt = eroslib.pyplot()
     genomes = report["genomes"]
     rows = [(g, mu) for g, _ in GROUNDS for mu in FRICTIONS]
-    fig, axes = plt.subplots(1, len(genomes), figsize=(2.2 + 3.2 * len(genomes), 3.6), squeeze=False, sharey=True)
+    fig, axes = plt.subplots(1, len(genomes), figsize=(2.2 + 3.2 * len(genomes), 4.2), squeeze=False, sharey=True)
     for ax, g in zip(axes[0], genomes):
         at = {(c["ground"], c["friction"], c["impulse_ns"]): c for c in g["cells"]}
         grid = [[at[(gr, mu, i)]["fall_fraction"] for i in IMPULSES_NS] for gr, mu in rows]
@@ -261,9 +262,9 @@ def heatmaps(report, path):
         ax.set_yticks(range(len(rows)), [f"{GROUND_LABEL[gr]}, μ {mu:.1f}" for gr, mu in rows])
         ax.tick_params(axis="y", labelleft=ax is axes[0][0])
         ax.set_xlabel("push impulse (N·s)")
-        ax.set_title(g["name"], fontsize=10)
+        ax.set_title(textwrap.fill(g["name"], 34), fontsize=8)
     fig.colorbar(image, ax=list(axes[0]), label="fall fraction", fraction=0.05)
-    fig.suptitle(f"Falls per cell, {report['battery']['seeds']} seeds each", fontsize=10)
+    fig.suptitle(f"Falls per cell, {report['battery']['seeds']} seeds each", fontsize=10, y=1.08)
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
 
