@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ga/ssga.hpp"
+#include "ga/optimiser.hpp"
 #include "robot_model/cpg/matsuoka_network.hpp"
 
 namespace eros::evaluator {

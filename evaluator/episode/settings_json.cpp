@@ -1,5 +1,7 @@
 #include "evaluator/episode/settings_json.hpp"
 
+#include <cstdint>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -36,8 +38,12 @@ void assign(const std::string& path, const Json& value, double& field) {
 
 void assign(const std::string& path, const Json& value, int& field) {
   if (!value.is_number_integer()) throw std::invalid_argument("settings field '" + path + "' must be an integer");
-  if (value.get<long long>() < -1000000000LL || value.get<long long>() > 1000000000LL)
-    throw std::invalid_argument("settings field '" + path + "' is out of range");
+  // Every int the settings hold, seeds drawn by trials included (up to 2^31 − 1): no wrapping.
+  const bool fits = value.is_number_unsigned()
+                        ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                        : value.get<long long>() >= std::numeric_limits<int>::min() &&
+                              value.get<long long>() <= std::numeric_limits<int>::max();
+  if (!fits) throw std::invalid_argument("settings field '" + path + "' is out of range (an integer of 32 bits), got " + value.dump());
   field = value.get<int>();
 }
 

@@ -97,7 +97,10 @@ Genome parse_genome(const nlohmann::json& genome, const std::string& where, cons
   }
   Genome genes(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string field = where + (genome.is_array() ? "[" + std::to_string(i) + "] (" + names[i] + ")" : "." + names[i]);
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::to_string(i).
+    std::string field = where;
+    if (genome.is_array()) field.append("[").append(std::to_string(i)).append("] (").append(names[i]).append(")");
+    else field.append(".").append(names[i]);
     genes[i] = finite_number(*values[i], field);
     const auto own = std::find(server.names().begin(), server.names().end(), names[i]);
     if (own == server.names().end()) continue;

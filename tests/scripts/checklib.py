@@ -20,6 +20,8 @@ def events(path):
         event = json.loads(line)
         for field in TIMING:
             event.pop(field, None)
+        for trial in event.get("trials", []):  # each trial of a multi-trial evaluation has its own wall_ms
+            trial.pop("wall_ms", None)
         out.append(event)
     return out
 

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "evaluator/episode/settings_json.hpp"
 #include "evaluator/evolution/evolution.hpp"
 #include "tests/evaluator/evolution/evolution_support.hpp"
 #include "tests/test_support.hpp"
@@ -152,4 +153,25 @@ TEST_CASE("trials: an evolution on trials is the same on one thread or two, and 
   const std::string path = dir.file("broken.jsonl");
   eros::test::run_interrupted_then_resumed(small_on_trials(), path, 2);
   CHECK(read_events(path) == reference);
+}
+
+TEST_CASE("trials: every trial's settings survive the JSON a worker rank receives, seeds of 31 bits included") {
+  evaluator::EpisodeSettings base;
+  base.terrain.roughness_m = 0.002;
+  TrialSettings t = varied(64);
+  t.disturbance_seed = t.sls_seed = true;
+  int large = 0;
+  for (const auto& trial : evaluator::make_trials(base, t, 7)) {
+    evaluator::EpisodeSettings back;
+    REQUIRE_NOTHROW(evaluator::apply_overrides(back, evaluator::to_json(trial.episode)));
+    CHECK(evaluator::to_json(back) == evaluator::to_json(trial.episode));
+    large += trial.episode.terrain.seed > 1000000000 ? 1 : 0;
+  }
+  CHECK(large > 0);  // seeds are drawn over [0, 2^31): half of them above 1e9
+  evaluator::EpisodeSettings s;
+  CHECK_NOTHROW(evaluator::apply_overrides(s, nlohmann::json::parse(R"({"terrain": {"seed": 2147483647}})")));
+  CHECK_THROWS_WITH(evaluator::apply_overrides(s, nlohmann::json::parse(R"({"terrain": {"seed": 2147483648}})")),
+                    Catch::Contains("'terrain.seed' is out of range"));
+  CHECK_THROWS_WITH(evaluator::apply_overrides(s, nlohmann::json::parse(R"({"terrain": {"seed": -2147483649}})")),
+                    Catch::Contains("out of range"));
 }
