@@ -184,6 +184,7 @@ class Cluster:
 
     def __init__(self, folder):
         self.folder, self.daemons = folder, []
+        self.requeued_again = {}  # job id: requeues after a kill before the script ran (start_now)
         os.makedirs(os.path.join(folder, "spool"))
         os.makedirs(os.path.join(folder, "state"))
         key = os.path.join(folder, "munge.key")
@@ -217,18 +218,35 @@ class Cluster:
             return None
         return dict(field.split("=", 1) for field in shown.stdout.split() if "=" in field)
 
-    def start_now(self, job):
+    def start_now(self, job, log):
         """Skips the requeue delay (Slurm holds a requeued job back for a while); the update is
-        refused while the job is still being requeued, so it is repeated until the job runs."""
+        refused while the job is still being requeued, so it is repeated until the job runs.
+        Started that early, the job can be killed before its script runs ("Killing non-startable
+        batch job: Job credential revoked": the first run's credential is still revoked, which
+        the delay exists to wait out); then it is requeued again, once per such kill."""
         shown = self.job(job) or {}
-        if shown.get("JobState") not in {"RUNNING", "COMPLETING"} | ENDED:
+        state = shown.get("JobState")
+        if state in ENDED and not resumed_run(log) and self.killed_before_start(job) > self.requeued_again.get(job, 0):
+            self.requeued_again[job] = self.requeued_again.get(job, 0) + 1
+            self.run(["scontrol", "requeue", str(job)])
+            return False
+        if state not in {"RUNNING", "COMPLETING"} | ENDED:
             self.run(["scontrol", "update", f"jobid={job}", "StartTime=now"])
-        return shown.get("JobState") in {"RUNNING", "COMPLETING"} | ENDED
+        return state in {"RUNNING", "COMPLETING"} | ENDED
+
+    def killed_before_start(self, job):
+        """How often slurmctld killed `job` as non-startable."""
+        log = os.path.join(self.folder, "slurmctld.log")
+        if not os.path.exists(log):
+            return 0
+        with open(log) as f:
+            return sum(1 for line in f if f"Killing non-startable batch JobId={job}:" in line)
 
     def ended(self, job, restarts=0):
-        """The job has run to an end state after `restarts` requeues."""
+        """The job has run to an end state after `restarts` requeues (and any start_now repeated)."""
         shown = self.job(job)
-        return shown is not None and shown.get("Restarts") == str(restarts) and shown["JobState"] in ENDED
+        return (shown is not None and shown.get("Restarts") == str(restarts + self.requeued_again.get(job, 0))
+                and shown["JobState"] in ENDED)
 
     def stop(self):
         self.run(["scancel", "--user=root"])
@@ -264,7 +282,7 @@ def check_real_slurm(eros, work):
         wait_until(lambda: (cluster.job(job_id) or {}).get("Restarts") == "1", 300, "a requeue", cluster, job_id)
         # Judged by the job's own log: while it is requeued, Slurm may show the first run's end
         # state (FAILED, exit 130) for a moment with Restarts=1 already counted.
-        wait_until(lambda: cluster.start_now(job_id) and resumed_run(log), 300, "the requeued job to start", cluster,
+        wait_until(lambda: cluster.start_now(job_id, log) and resumed_run(log), 300, "the requeued job to start", cluster,
                    job_id)
         wait_until(lambda: any(" exit " in line for line in resumed_run(log)) and cluster.ended(job_id, restarts=1),
                    300, "the requeued job to end", cluster, job_id)
