@@ -1,11 +1,10 @@
 #include "cli/genome_source.hpp"
 
-#include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
 #include "evaluator/episode/settings_json.hpp"
+#include "evaluator/evolution/events.hpp"
 
 namespace eros::cli {
 
@@ -43,23 +42,16 @@ BestOfRun read_best_of_run(const std::string& events_path, int run, std::optiona
                            evaluator::EpisodeSettings& settings) {
   const std::string where = "--from '" + events_path + "'";
   read_input_file(events_path, "--from");  // exists, a regular file, readable
-  std::ifstream in(events_path, std::ios::binary);
   std::optional<nlohmann::json> run_event, chosen;
-  std::string line;
-  long long line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    nlohmann::json event;
-    try {
-      event = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
-      if (in.eof()) break;  // the last line of a run still being written
-      throw UsageError(where + ": line " + std::to_string(line_number) + " is not JSON (not an eros events file?)");
-    }
-    if (!event.is_object() || event.value("run_id", -1) != run) continue;
-    const std::string kind = event.value("event", std::string());
-    if (kind == "run") run_event = event;
-    if (kind == "generation" && (!generation || event.value("generation", -1) == *generation)) chosen = event;
+  try {
+    evaluator::read_events(events_path, [&](const nlohmann::json& event) {
+      if (!event.is_object() || event.value("run_id", -1) != run) return;
+      const std::string kind = event.value("event", std::string());
+      if (kind == "run") run_event = event;
+      if (kind == "generation" && (!generation || event.value("generation", -1) == *generation)) chosen = event;
+    });
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--from: ") + e.what() + " (not an eros events file?)");
   }
   if (!run_event) throw UsageError(where + ": no run event for run " + std::to_string(run) + " (--run)");
   if (!chosen)

@@ -1,5 +1,8 @@
 #include "evaluator/evolution/events.hpp"
 
+#include <fstream>
+#include <stdexcept>
+
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
@@ -121,6 +124,25 @@ nlohmann::json without_timing(nlohmann::json event) {
     for (auto& [key, value] : event.items()) value = without_timing(value);
   }
   return event;
+}
+
+void read_events(const std::string& path, const std::function<void(const nlohmann::json&)>& visit) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("the events file '" + path + "' cannot be read");
+  std::string line;
+  long long number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    nlohmann::json event;
+    try {
+      event = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception&) {
+      if (in.eof()) return;  // the last line, cut
+      throw std::runtime_error("the events file '" + path + "' holds a line that is not JSON (line " +
+                               std::to_string(number) + ")");
+    }
+    visit(event);
+  }
 }
 
 }  // namespace eros::evaluator

@@ -3,6 +3,7 @@
 // with "event" and "schema", flushed as written.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -59,6 +60,11 @@ class EventWriter {
 
 /// The current time as ISO 8601 UTC ("2026-12-13T23:06:47Z").
 std::string utc_now();
+
+/// Calls `visit` with each event of an events file, in order. The last line may be cut (a
+/// run still being written, or killed): it is left out. Throws std::runtime_error when the
+/// file cannot be read or an earlier line is not JSON (naming the line).
+void read_events(const std::string& path, const std::function<void(const nlohmann::json&)>& visit);
 
 /// Removes the timing fields from an event (recursively), for comparisons.
 nlohmann::json without_timing(nlohmann::json event);

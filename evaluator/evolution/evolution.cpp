@@ -203,24 +203,19 @@ Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& mode
   auto refuse = [&](const std::string& why) {
     return std::runtime_error("no checkpoint '" + checkpoint + "' to resume from, and " + why + "; nothing was changed");
   };
-  std::ifstream in(events_path, std::ios::binary);
-  if (!in) throw refuse("the events file '" + events_path + "' cannot be read");
   std::vector<nlohmann::json> run_events;
-  std::string line;
-  while (std::getline(in, line)) {
-    const bool complete = !in.eof();  // the last line of a killed run may be cut
-    nlohmann::json event;
-    try {
-      event = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception&) {
-      if (complete) throw refuse("the events file '" + events_path + "' holds a line that is not JSON");
-      break;
-    }
-    const std::string kind = event.is_object() ? event.value("event", std::string()) : std::string();
-    if (kind == "generation" || kind == "done")
-      throw refuse("the events file '" + events_path + "' has finished generations (was the checkpoint removed?)");
-    if (kind == "run") run_events.push_back(event);
+  bool finished_generations = false;
+  try {
+    read_events(events_path, [&](const nlohmann::json& event) {
+      const std::string kind = event.is_object() ? event.value("event", std::string()) : std::string();
+      finished_generations = finished_generations || kind == "generation" || kind == "done";
+      if (kind == "run") run_events.push_back(event);
+    });
+  } catch (const std::runtime_error& e) {
+    throw refuse(e.what());
   }
+  if (finished_generations)
+    throw refuse("the events file '" + events_path + "' has finished generations (was the checkpoint removed?)");
   if (run_events.empty()) throw refuse("'" + events_path + "' holds no run event (not an eros events file?)");
   try {
     const EvolutionSettings settings = apply_config(EvolutionSettings{}, run_events.front().at("settings"));
