@@ -123,21 +123,32 @@ int eval_command(int argc, char** argv) {
     trace = [&](const evaluator::EpisodeData& data) { trace_writer->tick(data); };
   }
 
+  // A failed trace write leaves only complete lines behind: a regular file is cut back to the
+  // last line written in full.
+  const auto trace_failed = [&](const evaluator::TraceWriteFailed& e) {
+    const std::string path = string_option(args, "trace");
+    std::error_code error;
+    if (std::filesystem::is_regular_file(path, error)) std::filesystem::resize_file(path, trace_writer->complete_bytes(), error);
+    return std::runtime_error("--trace '" + path + "': " + e.what() + "; the file holds the " +
+                              std::to_string(trace_writer->complete_lines()) + " lines before it");
+  };
   const auto start = std::chrono::steady_clock::now();
   evaluator::EpisodeResult r;
   try {
     r = evaluator::run_episode(episode, genome, trace);
   } catch (const evaluator::TraceWriteFailed& e) {
-    // Leave only complete lines behind: cut a regular file back to the last one written in full.
-    const std::string path = string_option(args, "trace");
-    std::error_code error;
-    if (std::filesystem::is_regular_file(path, error)) std::filesystem::resize_file(path, trace_writer->complete_bytes(), error);
-    throw std::runtime_error("--trace '" + path + "': " + e.what() + "; the file holds the " +
-                             std::to_string(trace_writer->complete_lines()) + " lines before it");
+    throw trace_failed(e);
   }
   const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json out = evaluator::result_fields(r);
   out["cpg"] = evaluator::cpg_fields(evaluator::check_cpg(episode, genome));
+  if (trace_writer) {
+    try {
+      trace_writer->finish(out);  // the result without the wall time: a trace stays reproducible
+    } catch (const evaluator::TraceWriteFailed& e) {
+      throw trace_failed(e);
+    }
+  }
   out["wall_ms"] = wall_ms;
   print_json_line(out);
   return 0;

@@ -451,6 +451,19 @@ def read_json_lines(path, growing=False):
 
 # --- matplotlib --------------------------------------------------------------------------------
 
+def read_trace(path):
+    """An `eros eval --trace` file as (header, ticks, result): result is the closing
+    trace_result line (None in a trace cut short). Exits with a message if it is not a trace."""
+    lines = read_json_lines(path)
+    if not lines or lines[0].get("event") != "trace_header":
+        sys.exit(f"{path}: not an eros trace (no trace_header line)")
+    result = lines[-1] if len(lines) > 1 and lines[-1].get("event") == "trace_result" else None
+    ticks = lines[1:-1] if result is not None else lines[1:]
+    if not ticks:
+        sys.exit(f"{path}: the trace has no ticks")
+    return lines[0], ticks, result
+
+
 def pyplot():
     """matplotlib.pyplot on the Agg backend (PNG files, no display needed)."""
     import matplotlib

@@ -20,10 +20,9 @@ def main():
     p.add_argument("trace", help="`eros eval --trace` file")
     p.add_argument("--from", dest="t0", type=float, default=4.0, help="measure from this time on (s, default 4)")
     a = p.parse_args()
-    lines = eroslib.read_json_lines(a.trace)
-    if len(lines) < 3 or lines[0].get("event") != "trace_header":
-        sys.exit(f"gait_metrics: {a.trace}: not an eros trace with ticks")
-    header, ticks = lines[0], lines[1:]
+    header, ticks, _ = eroslib.read_trace(a.trace)
+    if len(ticks) < 2:
+        sys.exit(f"gait_metrics: {a.trace}: fewer than two ticks")
     index = {name: i for i, name in enumerate(header["key_points"])}
     dt = ticks[1]["t"] - ticks[0]["t"]
     late = [(x, y) for x, y in zip(ticks, ticks[1:]) if x["t"] >= a.t0]

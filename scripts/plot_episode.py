@@ -25,12 +25,7 @@ BONES = [("pelvis", "{s}_hip"), ("{s}_hip", "{s}_knee"), ("{s}_knee", "{s}_ankle
 
 
 def read(path):
-    lines = eroslib.read_json_lines(path)
-    if not lines or lines[0].get("event") != "trace_header":
-        sys.exit(f"{path}: not an eros trace (no trace_header line)")
-    header, ticks = lines[0], lines[1:]
-    if not ticks:
-        sys.exit(f"{path}: the trace has no ticks")
+    header, ticks, _ = eroslib.read_trace(path)
     return header, ticks
 
 

@@ -98,7 +98,7 @@ def summarise(rows):
 
 
 def read_trace(path):
-    return eroslib.read_json_lines(path)[1:]  # after the trace_header line
+    return eroslib.read_trace(path)[1]  # the ticks
 
 
 def figure_pair(traces, series, ylabels, title, path):

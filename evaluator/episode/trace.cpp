@@ -7,6 +7,36 @@ namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// A pose as [x, y, z, qx, qy, qz, qw] (m; unit quaternion, the order three.js takes).
+nlohmann::json pose_json(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.rotation());
+  const Eigen::Vector3d& p = pose.translation();
+  return {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()};
+}
+
+// Each link's collision shapes in its own frame, for a viewer to draw (scripts/replay.py).
+nlohmann::json link_shapes_json(const robot_model::RobotModel& robot) {
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& link : robot.links()) {
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const auto& shape : link.shapes) {
+      if (shape.kind == robot_model::Shape::Kind::box)
+        shapes.push_back({{"kind", "box"}, {"centre_m", vec(shape.centre_m)}, {"size_m", vec(shape.box_size_m)}});
+      else
+        shapes.push_back({{"kind", "sphere"}, {"centre_m", vec(shape.centre_m)}, {"radius_m", shape.sphere_radius_m}});
+    }
+    links.push_back({{"name", link.name}, {"shapes", shapes}});
+  }
+  return links;
+}
+
+nlohmann::json sole_sensors_json(const robot_model::RobotModel& robot) {
+  nlohmann::json sensors = nlohmann::json::array();
+  for (const auto& s : robot.sole_sensors())
+    sensors.push_back({{"name", s.name}, {"link", s.link}, {"position_m", vec(s.position_m)}});
+  return sensors;
+}
+
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
@@ -57,8 +87,17 @@ TraceWriter::TraceWriter(std::ostream& out, const EpisodeModel& model)
   for (const auto& l : robot.links()) links.push_back(l.name);
   nlohmann::json point_names = nlohmann::json::array();
   for (const KeyPoint& p : points_) point_names.push_back(p.name);
-  nlohmann::json header = {{"event", "trace_header"}, {"schema", 1}, {"joints", joints}, {"links", links},
-                           {"key_points", point_names}, {"physics_step_s", settings.world.time_step_s},
+  nlohmann::json header = {{"event", "trace_header"},
+                           {"schema", 2},
+                           {"model", robot.name()},
+                           {"joints", joints},
+                           {"links", links},
+                           {"link_shapes", link_shapes_json(robot)},
+                           {"sole_sensors", sole_sensors_json(robot)},
+                           {"key_points", point_names},
+                           {"physics_step_s", settings.world.time_step_s},
+                           {"control_step_s", settings.world.time_step_s * model.physics_steps_per_tick()},
+                           {"seconds", settings.seconds},
                            {"sls_initial_weights", nullptr}};
   if (settings.sls.enabled) {  // the network the episode starts from: same settings, same seed
     const StabilityLearner sls(settings.sls, settings.world.time_step_s);
@@ -82,9 +121,18 @@ void TraceWriter::write_line(const std::string& line) {
   ++complete_lines_;
 }
 
+void TraceWriter::finish(const nlohmann::json& result) {
+  nlohmann::json line = {{"event", "trace_result"}};
+  line.update(result);
+  write_line(line.dump());
+}
+
 void TraceWriter::tick(const EpisodeData& d) {
   nlohmann::json where = nlohmann::json::array();
   for (const KeyPoint& p : points_) where.push_back(vec(d.robot.link_pose_world(p.link) * p.offset_m));
+  nlohmann::json link_poses = nlohmann::json::array();
+  for (int link = 0; link < static_cast<int>(model_.robot().links().size()); ++link)
+    link_poses.push_back(pose_json(d.robot.link_pose_world(link)));
   nlohmann::json theta = nlohmann::json::array();
   for (int n = 1; n <= cpg::kCpgJoints; ++n) theta.push_back(d.cpg.joint_signal(n));
   const robot_model::SensorReadings& s = d.sensors;
@@ -101,6 +149,7 @@ void TraceWriter::tick(const EpisodeData& d) {
                           {"target_rad", d.robot.joint_targets()},
                           {"angle_rad", s.joint_angle_rad},
                           {"key_points_m", where},
+                          {"link_poses", link_poses},
                           {"push_force_n", vec(d.push_force_n)},
                           {"sls", sls}})
                  .dump());

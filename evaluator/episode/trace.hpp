@@ -1,7 +1,9 @@
 #pragma once
-// The trace of an episode: a header line (joints, links, key-point names, the SLS's
-// initial weights) and one JSON line per control tick, read from the episode's data after
-// step_control (scripts/plot_episode.py draws Figs. 9–13 from it).
+// The trace of an episode: a header line (joints, links and their collision shapes, sole
+// sensors, key-point names, the SLS's initial weights, the terrain), one JSON line per
+// control tick, read from the episode's data after step_control, and a closing line with
+// the episode's result (scripts/plot_episode.py draws Figs. 9–13 from it, scripts/replay.py
+// shows it in 3D; docs/events.md lists the fields).
 
 #include <cstdint>
 #include <ostream>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 
 #include "evaluator/episode/episode.hpp"
 
@@ -36,6 +39,8 @@ class TraceWriter {
   TraceWriter(std::ostream& out, const EpisodeModel& model);
   /// One line: the tick step_control has just prepared.
   void tick(const EpisodeData& data);
+  /// The closing line: {"event": "trace_result", ...result} (the fields of `eros eval`).
+  void finish(const nlohmann::json& result);
   /// Bytes and lines written and flushed in full so far (a file cut after a failure can be
   /// truncated to these).
   std::uint64_t complete_bytes() const { return complete_bytes_; }

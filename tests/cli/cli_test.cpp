@@ -248,21 +248,38 @@ TEST_CASE("eros eval prints one walk with every field", "[e2e]") {
   CHECK(j["genome"].size() == 7);
   CHECK(j["sim_seconds"].get<double>() == Approx(3.0));
   CHECK(j["cpg"]["oscillates"] == true);
-  // The trace: a header, then one line per 4 ms control tick.
+  // The trace: a header, one line per 4 ms control tick, and the result printed.
   std::ifstream trace(trace_path);
   std::string line;
-  int lines = 0;
-  nlohmann::json last;
-  while (std::getline(trace, line)) {
-    last = nlohmann::json::parse(line);
-    ++lines;
-  }
-  CHECK(lines == 1 + 750);
+  std::vector<nlohmann::json> lines;
+  while (std::getline(trace, line)) lines.push_back(nlohmann::json::parse(line));
+  REQUIRE(lines.size() == 1 + 750 + 1);
+  const nlohmann::json& header = lines.front();
+  CHECK(header["event"] == "trace_header");
+  CHECK(header["schema"] == 2);
+  CHECK(header["control_step_s"].get<double>() == Approx(0.004));
+  REQUIRE(header["link_shapes"].size() == header["links"].size());
+  CHECK(header["link_shapes"][0]["shapes"][0]["kind"] == "box");
+  CHECK(header["sole_sensors"].size() == 8);
+  const nlohmann::json& last = lines[750];
   for (const char* key : {"t", "torso_position_m", "torso_pitch_rad", "torso_roll_rad", "angular_velocity_rad_s",
-                          "sole_force_n", "theta", "target_rad", "angle_rad"})
+                          "sole_force_n", "theta", "target_rad", "angle_rad", "link_poses"})
     CHECK(last.contains(key));
   CHECK(last["theta"].size() == 14);
   CHECK(last["angle_rad"].size() == 18);
+  REQUIRE(last["link_poses"].size() == header["links"].size());
+  // The torso's pose puts its origin on the pelvis key point; its quaternion has unit length.
+  const auto& torso = last["link_poses"][0];
+  CHECK(header["key_points"][0] == "pelvis");
+  for (int i = 0; i < 3; ++i) CHECK(torso[i].get<double>() == Approx(last["key_points_m"][0][i].get<double>()).margin(1e-12));
+  double norm2 = 0;
+  for (int i = 3; i < 7; ++i) norm2 += torso[i].get<double>() * torso[i].get<double>();
+  CHECK(norm2 == Approx(1.0).epsilon(1e-9));
+  const nlohmann::json& result = lines.back();
+  CHECK(result["event"] == "trace_result");
+  CHECK(result["distance_m"] == j["distance_m"]);
+  CHECK(result["fitness"] == j["fitness"]);
+  CHECK_FALSE(result.contains("wall_ms"));
 }
 
 TEST_CASE("eros eval takes extra genes, and a genome file with the settings it was made for", "[e2e]") {
@@ -355,6 +372,7 @@ TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per ti
   int lines = 0;
   while (std::getline(trace, line)) {
     const auto tick = nlohmann::json::parse(line);
+    if (tick.value("event", "") == "trace_result") break;
     REQUIRE(tick["sls"].is_object());
     CHECK(tick["sls"]["q"].size() == 12);
     CHECK(tick["sls"]["error"].get<double>() >= 0);
