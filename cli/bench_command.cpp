@@ -1,10 +1,10 @@
-#include <unistd.h>
-
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
 #include "evaluator/bench/benchmark.hpp"
 #include "evaluator/evolution/events.hpp"
 #include "evaluator/bench/server_throughput.hpp"
@@ -40,7 +40,10 @@ int bench_command(int argc, char** argv) {
        cxxopts::value<std::string>()->default_value(std::to_string(defaults.pool_evaluations)))
       ("server-evaluations", "Evaluations (2 s episodes) per server-throughput batch (0: skip)",
        cxxopts::value<std::string>()->default_value("16"))
-      ("only-server", "Measure only the server's throughput against the pool in process");
+      ("only-server", "Measure only the server's throughput against the pool in process")
+      ("progress-every", "When stderr is not a terminal, a progress line every this many seconds (on a terminal "
+       "one line refreshes)", cxxopts::value<std::string>()->default_value("10"))
+      ("quiet", "No progress on stderr");
   add_model_options(options);
   cxxopts::ParseResult args;
   if (!parse_or_help(options, argc, argv, args)) return 0;
@@ -58,15 +61,29 @@ int bench_command(int argc, char** argv) {
     throw UsageError("--only-server needs --server-evaluations of at least 1");
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
-  const bool terminal = isatty(STDERR_FILENO);
+  const double progress_every_s = number_option(args, "progress-every");
+  if (!(progress_every_s > 0)) throw UsageError("--progress-every must be a positive number of seconds");
+  std::optional<ProgressLine> progress(std::in_place, "eros bench", args.count("quiet") > 0, progress_every_s);
+  // The server figure comes first when asked for: one more stage.
+  const int extra_stage = server_evaluations > 0 ? 1 : 0;
+  const int stages = args.count("only-server") ? 1 : evaluator::bench_stages(settings) + extra_stage;
+  std::string last_what;
+  auto show = [&](int stage, const std::string& what, int repeat, int repeats) {
+    const bool new_stage = what != last_what;
+    last_what = what;
+    progress->show("stage " + std::to_string(stage) + "/" + std::to_string(stages) + "  " + what + "  repeat " +
+                       std::to_string(repeat) + "/" + std::to_string(repeats) + "  elapsed " +
+                       duration_text(progress->elapsed_s()),
+                   new_stage);
+  };
 
   nlohmann::json server = nullptr;
   if (server_evaluations > 0) {
-    if (terminal) std::cerr << "eros bench: server throughput vs the pool in process\n";
     evaluator::ServerThroughputSettings t;
     t.evaluations = server_evaluations;
     t.repeats = settings.repeats;
-    const evaluator::ServerThroughput r = evaluator::measure_server_throughput(model, t);
+    const evaluator::ServerThroughput r = evaluator::measure_server_throughput(
+        model, t, [&](int repeat, int repeats) { show(1, "server throughput vs the pool in process", repeat, repeats); });
     server = {{"threads", r.threads},
               {"evaluations_per_batch", r.evaluations},
               {"episode_seconds", t.episode_seconds},
@@ -81,13 +98,15 @@ int bench_command(int argc, char** argv) {
                            {"repeats", settings.repeats}};
   if (args.count("only-server")) {
     header["server_throughput"] = server;
+    progress.reset();
     print_json_line(header);
     return 0;
   }
 
-  const evaluator::BenchResult r = evaluator::run_benchmark(model, settings, [&](const std::string& what) {
-    if (terminal) std::cerr << "eros bench: " << what << '\n';
+  const evaluator::BenchResult r = evaluator::run_benchmark(model, settings, [&](const evaluator::BenchProgress& p) {
+    show(p.stage + extra_stage, p.what, p.repeat, p.repeats);
   });
+  progress.reset();
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& c : r.step_costs)
     steps.push_back({{"servo", robot_model::to_string(c.servo)},

@@ -1,14 +1,14 @@
-#include <unistd.h>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "cli/backend.hpp"
 #include "cli/common.hpp"
+#include "cli/progress.hpp"
 #include "evaluator/evolution/evolution.hpp"
 
 namespace eros::cli {
@@ -18,13 +18,6 @@ namespace {
 std::atomic<bool> stop_requested{false};
 
 extern "C" void request_stop(int) { stop_requested.store(true); }
-
-std::string duration_text(double seconds) {
-  const long s = static_cast<long>(seconds);
-  char text[32];
-  std::snprintf(text, sizeof text, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  return text;
-}
 
 }  // namespace
 
@@ -121,7 +114,6 @@ int evolve_command(int argc, char** argv) {
               << "started again from its run events, with the same settings\n";
   // SIGUSR1 too: mpirun forwards it to every rank, where SIGTERM would end the job.
   for (int s : {SIGINT, SIGTERM, SIGUSR1}) std::signal(s, request_stop);
-  const bool terminal = isatty(STDERR_FILENO);
   // A generation evaluates offspring × runs genomes and waits for them all: more slots than
   // that stay idle (the paper's λ = 1 keeps one worker busy).
   const long long per_generation =
@@ -131,26 +123,20 @@ int evolve_command(int argc, char** argv) {
               << per_generation << " episode(s) (" << evolution.batch_size() << " per run x --runs "
               << evolution.settings().runs << " x " << evolution.settings().trials.count << " trials): " << backend.evaluation_threads() - per_generation
               << " of them stay idle; raise --offspring (ssga), --population (cmaes) or --runs to use them (docs/scaling.md)\n";
-  const bool quiet = args.count("quiet") > 0;
   const double progress_every_s = number_option(args, "progress-every");
   if (!(progress_every_s > 0)) throw UsageError("--progress-every must be a positive number of seconds");
-  double last_line_s = 0;
+  std::optional<ProgressLine> progress(std::in_place, "eros evolve", args.count("quiet") > 0, progress_every_s);
   const evaluator::EvolutionStatus status = evolution.run(&stop_requested, [&](const evaluator::EvolutionProgress& p) {
-    const bool last = p.generation >= p.generations;
-    if (quiet || (!terminal && !last && p.elapsed_s - last_line_s < progress_every_s && p.generation > 0)) return;
-    last_line_s = p.elapsed_s;
     const double rate = p.evaluations / std::max(1e-9, p.elapsed_s);
     const double left = p.generations - p.generation;
     const double eta = rate > 0 ? left * static_cast<double>(per_generation) / rate : 0;  // rate counts episodes
     char line[256];
-    std::snprintf(line, sizeof line,
-                  "eros evolve: generation %d/%d  %.1f episodes/s  best %.4f (%.2f m)  mean %.4f  elapsed %s  ETA %s",
+    std::snprintf(line, sizeof line, "generation %d/%d  %.1f episodes/s  best %.4f (%.2f m)  mean %.4f  elapsed %s  ETA %s",
                   p.generation, p.generations, rate, p.best_fitness, p.best_distance_m, p.mean_fitness,
                   duration_text(p.elapsed_s).c_str(), duration_text(eta).c_str());
-    if (terminal) std::cerr << '\r' << line << "   " << std::flush;
-    else std::cerr << line << std::endl;
+    progress->show(line, p.generation == 0 || p.generation >= p.generations);
   });
-  if (terminal && !quiet) std::cerr << '\n';
+  progress.reset();  // ends the refreshing line before any message below
   if (status == evaluator::EvolutionStatus::interrupted) {
     std::cerr << "eros evolve: interrupted; checkpoint written, continue with --resume " << out << '\n';
     return 130;

@@ -17,7 +17,9 @@ Keys are dotted paths into the config ("seed", "runs", "algorithm", "ga.<field>"
 
 DIR gets points/NNN.config.json and points/NNN.jsonl (the events, docs/events.md) per point,
 summary.csv, summary.json and summary.png (best fitness per point, and the fitness curves).
-Run it again after a kill: finished points are skipped, unfinished ones resumed from their
+Progress goes to stderr (points done, generations done of all, episodes/s, the best so far,
+ETA): one refreshing line on a terminal, a plain line every --progress-every seconds (30)
+otherwise; --quiet silences it. Run it again after a kill: finished points are skipped, unfinished ones resumed from their
 checkpoints. A DIR that holds a different sweep is refused. On a cluster, one job-array task
 per point (`--point K`, K from 0 to `--count` - 1) and then `--summary-only`
 (scripts/examples/slurm/sweep_array.sbatch, docs/scaling.md); each point's evolution can
@@ -32,6 +34,8 @@ import json
 import os
 import subprocess
 import sys
+import threading
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -114,15 +118,100 @@ def run_point(eros, events_path, config_path, runs, threads, prefix=()):
     checkpoint = events_path + ".checkpoint.json"
     backend = ["--backend", "mpi"] if prefix else []
     if os.path.exists(checkpoint):
-        command = [eros, "evolve", "--resume", events_path, "--threads", str(threads)] + backend
+        command = [eros, "evolve", "--resume", events_path, "--threads", str(threads), "--quiet"] + backend
     else:
         command = [eros, "evolve", "--config", config_path, "--out", events_path, "--overwrite", "--threads",
-                   str(threads)] + backend
+                   str(threads), "--quiet"] + backend
     command = list(prefix) + command
     done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
         return f"failed ({done.returncode}): {done.stderr.strip()}"
     return "resumed" if "--resume" in command else "ran"
+
+
+def point_progress(events, config):
+    """(generations done, generations in all, episodes, best total fitness or None) of one point's
+    events so far: generation 0 counts as one, like each later one."""
+    per_run = config.get("ga", {}).get("generations", 500) + 1
+    total = per_run * config.get("runs", 1)
+    generations = [e for e in events if e.get("event") == "generation"]
+    last = {}
+    for e in generations:
+        last[e["run_id"]] = e
+    episodes = sum(e["evaluations"] for e in last.values())
+    best = min((e["best_fitness"]["total"] for e in last.values()), default=None)
+    return len(generations), total, episodes, best
+
+
+class Progress:
+    """The sweep's progress line on stderr, from the points' events files, refreshed by a thread."""
+
+    def __init__(self, tasks, every_s, quiet):
+        self.tasks, self.every_s, self.quiet = tasks, every_s, quiet
+        self.terminal = sys.stderr.isatty()
+        self.start = time.monotonic()
+        self.first = None  # (generations, episodes) already done when the sweep started: resumed points
+        self.stop_event = threading.Event()
+        self.lock = threading.Lock()
+        self.thread = threading.Thread(target=self._loop, daemon=True)
+
+    def line(self):
+        done = gens = total = episodes = 0
+        best = None
+        for index, _, config, _, events_path in self.tasks:
+            g, t, e, b = point_progress(read_events(events_path), config)
+            gens, total, episodes = gens + min(g, t), total + t, episodes + e
+            done += g >= t
+            if b is not None and (best is None or b < best[0]):
+                best = (b, index)
+        if self.first is None:
+            self.first = (gens, episodes)
+        elapsed = time.monotonic() - self.start
+        rate = (episodes - self.first[1]) / elapsed if elapsed > 0 else 0.0
+        new_gens = gens - self.first[0]
+        eta = elapsed * (total - gens) / new_gens if new_gens > 0 else None
+        text = (f"sweep: points {done}/{len(self.tasks)}  generations {gens}/{total}  {rate:.1f} episodes/s  "
+                f"best {best[0]:.4f} (point {best[1]:03d})" if best else
+                f"sweep: points {done}/{len(self.tasks)}  generations {gens}/{total}  {rate:.1f} episodes/s")
+        return f"{text}  elapsed {clock(elapsed)}  ETA {clock(eta) if eta is not None else '?'}"
+
+    def show(self):
+        if self.quiet:
+            return
+        text = self.line()
+        with self.lock:
+            if self.terminal:
+                sys.stderr.write("\r" + text + "\033[K")
+            else:
+                sys.stderr.write(text + "\n")
+            sys.stderr.flush()
+
+    def say(self, message):
+        """A whole line (a point's outcome) that the refreshing line must not overwrite."""
+        with self.lock:
+            sys.stderr.write(("\r\033[K" if self.terminal and not self.quiet else "") + message + "\n")
+            sys.stderr.flush()
+
+    def _loop(self):
+        while not self.stop_event.wait(1.0 if self.terminal else self.every_s):
+            self.show()
+
+    def __enter__(self):
+        self.show()
+        self.thread.start()
+        return self
+
+    def __exit__(self, *_):
+        self.stop_event.set()
+        self.thread.join()
+        self.show()
+        if self.terminal and not self.quiet:
+            sys.stderr.write("\n")
+
+
+def clock(seconds):
+    s = int(seconds)
+    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}"
 
 
 def summarise(index, params, events):
@@ -184,7 +273,12 @@ def main():
     parser.add_argument("--backend-prefix", default="",
                         help="launch each point's eros evolve under this command with --backend mpi "
                              "(e.g. 'srun' or 'mpirun -n 4')")
+    parser.add_argument("--progress-every", type=float, default=30.0,
+                        help="when stderr is not a terminal, a progress line every this many seconds (default 30)")
+    parser.add_argument("--quiet", action="store_true", help="no progress line on stderr")
     args = parser.parse_args()
+    if not args.progress_every > 0:
+        fail(f"--progress-every must be a positive number of seconds, got {args.progress_every}")
     spec = load_spec(args.spec)
     if args.count:
         print(len(points_of(spec)))
@@ -224,10 +318,16 @@ def main():
 
     prefix = args.backend_prefix.split()
 
+    progress = None
+
     def work(task):
         index, params, config, config_path, events_path = task
         outcome = run_point(args.eros, events_path, config_path, config.get("runs", 1), threads, prefix)
-        print(f"sweep: point {index:03d} ({label(params)}): {outcome}", file=sys.stderr, flush=True)
+        message = f"sweep: point {index:03d} ({label(params)}): {outcome}"
+        if progress:
+            progress.say(message)
+        else:
+            print(message, file=sys.stderr, flush=True)
         return outcome
 
     if args.point is not None:
@@ -237,7 +337,7 @@ def main():
         outcomes = ["finished" if finished(read_events(t[4]), t[2].get("runs", 1)) else "missing" for t in tasks]
     else:
         print(f"sweep: {len(tasks)} points, {jobs} at once, {threads} thread(s) each", file=sys.stderr)
-        with ThreadPoolExecutor(jobs) as pool:
+        with Progress(tasks, args.progress_every, args.quiet) as progress, ThreadPoolExecutor(jobs) as pool:
             outcomes = list(pool.map(work, tasks))
 
     rows, curves = [], []

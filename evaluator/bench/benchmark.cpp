@@ -8,6 +8,7 @@ extern "C" std::size_t __sanitizer_get_current_allocated_bytes();  // libasan's 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -49,7 +50,8 @@ struct StandingRobot {
   void step(long long steps) { robot.step(static_cast<int>(steps)); }
 };
 
-EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSettings& settings) {
+EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSettings& settings,
+                            const std::function<void(int)>& before_repeat) {
   EpisodeSettings episode;
   episode.seconds = settings.episode_seconds;
   const Genome genome = WalkingProblem::default_genome();
@@ -64,6 +66,7 @@ EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSet
   cost.physics_step_s = episode.world.time_step_s;
   std::vector<double> full, replay, ratio;
   for (int r = 0; r < settings.repeats; ++r) {
+    before_repeat(r);  // outside the timed part
     auto start = Clock::now();
     run_episode(model, genome, episode);
     full.push_back(microseconds_since(start) / 1000);
@@ -85,7 +88,8 @@ EpisodeCost measure_episode(const robot_model::RobotModel& model, const BenchSet
   return cost;
 }
 
-PoolScaling measure_pool(const robot_model::RobotModel& model, const BenchSettings& settings) {
+PoolScaling measure_pool(const robot_model::RobotModel& model, const BenchSettings& settings,
+                         const std::function<void(int)>& before_repeat) {
   EpisodeSettings episode;
   episode.seconds = 2.0;
   std::vector<EvaluationJob> jobs;
@@ -99,6 +103,7 @@ PoolScaling measure_pool(const robot_model::RobotModel& model, const BenchSettin
   EvaluationPool one(model, 1), all(model, out.threads);
   std::vector<double> rate1, rate_all, ratio;
   for (int r = 0; r < settings.repeats; ++r) {
+    before_repeat(r);
     auto start = Clock::now();
     one.evaluate(jobs);
     rate1.push_back(settings.pool_evaluations / (microseconds_since(start) * 1e-6));
@@ -132,11 +137,21 @@ std::string validate(const BenchSettings& s) {
   return {};
 }
 
+int bench_stages(const BenchSettings& settings) { return 2 * static_cast<int>(settings.time_steps_s.size()) + 5; }
+
 BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSettings& settings,
-                          const std::function<void(const std::string&)>& progress) {
+                          const BenchProgressSink& progress) {
   if (const std::string why = validate(settings); !why.empty()) throw std::invalid_argument("bench settings: " + why);
+  // Stages: a step cost per servo mode and time step, then the five figures below.
+  const int stages = bench_stages(settings);
+  int stage = 0;
+  std::string stage_what;
   auto tell = [&](const std::string& what) {
-    if (progress) progress(what);
+    ++stage;
+    stage_what = what;
+  };
+  auto before_repeat = [&](int r) {
+    if (progress) progress({stage, stages, stage_what, r + 1, settings.repeats});
   };
   BenchResult result;
   result.repeats = settings.repeats;
@@ -144,7 +159,9 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
 
   for (const auto mode : {robot_model::ServoSettings::Mode::motor, robot_model::ServoSettings::Mode::pd}) {
     for (const double dt : settings.time_steps_s) {
-      tell("step cost: " + robot_model::to_string(mode) + " servos, " + std::to_string(dt) + " s step");
+      char step[32];
+      std::snprintf(step, sizeof step, "%.3g ms", dt * 1000);
+      tell("step cost: " + robot_model::to_string(mode) + " servos, " + step + " step");
       engine::WorldSettings w;
       w.time_step_s = dt;
       w.solver_iterations = settings.solver_iterations;
@@ -155,6 +172,7 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
       cost.time_step_s = dt;
       std::vector<double> us;
       for (int r = 0; r < settings.repeats; ++r) {
+        before_repeat(r);
         StandingRobot standing(model, w, s);
         const double start_height = standing.robot.read_sensors().torso_position_m.z();
         standing.step(std::llround(settings.settle_seconds / dt));
@@ -176,16 +194,17 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
   }
 
   tell("walking episode vs replaying its joint targets");
-  result.episode = measure_episode(model, settings);
+  result.episode = measure_episode(model, settings, before_repeat);
 
   tell("evaluation pool: one thread vs all");
-  result.pool = measure_pool(model, settings);
+  result.pool = measure_pool(model, settings, before_repeat);
 
   tell("world build + teardown");
   const engine::WorldSettings default_world;
   const robot_model::ServoSettings default_servos;
   std::vector<double> build_us, bytes;
   for (int r = 0; r < settings.repeats; ++r) {
+    before_repeat(r);
     const auto start = Clock::now();
     for (int b = 0; b < settings.builds_per_repeat; ++b) StandingRobot standing(model, default_world, default_servos);
     build_us.push_back(microseconds_since(start) / settings.builds_per_repeat);
@@ -201,6 +220,7 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
   tell("uneven ground: drawing it, and a world on it");
   std::vector<double> make_us, terrain_build_us;
   for (int r = 0; r < settings.repeats; ++r) {
+    before_repeat(r);
     auto start = Clock::now();
     std::shared_ptr<const engine::Heightfield> terrain;
     for (int b = 0; b < settings.builds_per_repeat; ++b) terrain = engine::make_terrain(bench_terrain());
@@ -216,6 +236,7 @@ BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSetti
   rough.terrain = bench_terrain();
   std::vector<double> rough_ms;
   for (int r = 0; r < settings.repeats; ++r) {
+    before_repeat(r);
     const auto start = Clock::now();
     run_episode(model, WalkingProblem::default_genome(), rough);
     rough_ms.push_back(microseconds_since(start) / 1000);

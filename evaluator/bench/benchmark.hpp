@@ -72,9 +72,20 @@ struct BenchResult {
   int repeats = 0;
 };
 
-/// `progress` (may be empty) is told what is being measured, for a terminal.
+/// Where a benchmark is: stage `stage` of `stages` (from 1), measuring `what`, repeat
+/// `repeat` of `repeats` (from 1) about to start.
+struct BenchProgress {
+  int stage = 0, stages = 0;
+  std::string what;
+  int repeat = 0, repeats = 0;
+};
+/// How many stages run_benchmark reports.
+int bench_stages(const BenchSettings& settings);
+using BenchProgressSink = std::function<void(const BenchProgress&)>;
+
+/// `progress` (may be empty) is told before every repeat of every figure.
 BenchResult run_benchmark(const robot_model::RobotModel& model, const BenchSettings& settings,
-                          const std::function<void(const std::string&)>& progress = {});
+                          const BenchProgressSink& progress = {});
 
 /// "float" or "double": the Bullet build this binary links.
 

@@ -79,7 +79,8 @@ double through_server(Server& server, const std::vector<std::vector<double>>& ba
 
 }  // namespace
 
-ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& s) {
+ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& s,
+                                           const std::function<void(int repeat, int repeats)>& before_repeat) {
   if (s.evaluations < 1 || s.repeats < 1 || !(s.episode_seconds > 0) || s.threads < 0)
     throw std::invalid_argument("throughput: evaluations, repeats and episode_seconds must be positive");
   ServerSettings server_settings;
@@ -90,6 +91,7 @@ ServerThroughput measure_server_throughput(const robot_model::RobotModel& model,
   const auto batch = genomes(s.evaluations);
   std::vector<double> direct, served, ratio;
   for (int r = 0; r < s.repeats; ++r) {
+    if (before_repeat) before_repeat(r + 1, s.repeats);
     // Alternate which goes first, so drift in machine load does not favour one.
     double a, b;
     if (r % 2 == 0) {

@@ -3,6 +3,8 @@
 // EvaluationPool::evaluate in process, and sent as one request through Server::serve over
 // a socket (parsing, result lines, the client reading them), back to back per repeat.
 
+#include <functional>
+
 #include "evaluator/bench/stat.hpp"
 #include "robot_model/robot_model.hpp"
 
@@ -22,6 +24,8 @@ struct ServerThroughput {
   Stat ratio;  ///< server / in process, per repeat
 };
 
-ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& settings);
+/// `before_repeat` (may be empty) is told the repeat (from 1) about to start, and how many.
+ServerThroughput measure_server_throughput(const robot_model::RobotModel& model, const ServerThroughputSettings& settings,
+                                           const std::function<void(int repeat, int repeats)>& before_repeat = {});
 
 }  // namespace eros::evaluator

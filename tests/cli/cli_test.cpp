@@ -621,6 +621,21 @@ TEST_CASE("eros bench prints medians and ranges", "[e2e]") {
   CHECK(j["evaluation_pool"]["ratio"]["median"].get<double>() > 0);
   CHECK(j["server_throughput"]["server_over_in_process"]["median"].get<double>() > 0);
   CHECK((j["bullet_precision"] == "double" || j["bullet_precision"] == "float"));
+  // Progress on a stderr that is not a terminal: a line as each of the ten stages starts.
+  CHECK_THAT(r.err, Catch::Contains("eros bench: stage 1/10  server throughput") &&
+                        Catch::Contains("stage 10/10  the walking episode on uneven ground  repeat 1/1"));
+}
+
+TEST_CASE("eros bench --only-server shows its repeats, and --quiet silences the progress", "[e2e]") {
+  const Run shown = run("bench --only-server --repeats 2 --server-evaluations 2 --progress-every 0.001");
+  REQUIRE(shown.exit_code == 0);
+  CHECK_THAT(shown.err, Catch::Contains("stage 1/1  server throughput vs the pool in process  repeat 1/2") &&
+                            Catch::Contains("repeat 2/2"));
+  CHECK(nlohmann::json::parse(shown.out)["server_throughput"]["evaluations_per_batch"] == 2);
+  const Run quiet = run("bench --only-server --repeats 1 --server-evaluations 2 --quiet");
+  REQUIRE(quiet.exit_code == 0);
+  CHECK(quiet.err.empty());
+  CHECK(run("bench --only-server --progress-every -1").exit_code == 2);
 }
 
 TEST_CASE("every verb has --help", "[e2e]") {

@@ -27,8 +27,9 @@ eros, spec = arguments.eros, arguments.spec
 sweep = os.path.join(SCRIPTS, "sweep.py")
 
 
-def run(out):
-    done = subprocess.run([sys.executable, sweep, spec, "--out", out, "--eros", eros], capture_output=True, text=True)
+def run(out, *extra):
+    done = subprocess.run([sys.executable, sweep, spec, "--out", out, "--eros", eros, *extra], capture_output=True,
+                          text=True)
     if done.returncode != 0:
         sys.exit(f"sweep failed: {done.stderr}")
     return done.stderr
@@ -49,9 +50,16 @@ with tempfile.TemporaryDirectory() as out:
     check(all(r["outcome"] == "ran" and float(r["best_fitness"]) < 1 for r in rows), f"bad rows: {rows}")
     check(os.path.getsize(os.path.join(out, "summary.png")) > 10000, "no plot")
     check(len(json.load(open(os.path.join(out, "summary.json")))["points"]) == expected, "summary.json")
-    # Finished points are skipped on a second run.
-    log = run(out)
+    # Progress (stderr is a pipe here: plain lines): from nothing done to every generation of
+    # every point (each point: generation 0 and 4 more).
+    generations = 5 * expected
+    check(f"sweep: points 0/{expected}  generations 0/{generations}  0.0 episodes/s" in log and
+          f"sweep: points {expected}/{expected}  generations {generations}/{generations}" in log and "ETA" in log,
+          f"no progress from start to end in:\n{log}")
+    # Finished points are skipped on a second run; --quiet silences the progress.
+    log = run(out, "--quiet")
     check(log.count(": skipped") == expected, f"not every point skipped:\n{log}")
+    check("sweep: points" not in log, f"--quiet showed progress:\n{log}")
     # A point killed mid-evolution resumes from its checkpoint to the same result.
     events = os.path.join(out, "points", "000.jsonl")
 
