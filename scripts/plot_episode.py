@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Pictures of one episode from an `eros eval --trace` file, in the style of the paper's
 figures. Writes into DIR:
-  joints.png    joint signals of both legs: hip pitch, knee, ankle pitch, hip roll, ankle roll (Fig. 12)
+  joints.png    joint angles of both legs: hip pitch, knee, ankle pitch, hip roll, ankle roll
+  cpg.png       the coupled neurons' outputs θ of the same joints, right against left (Fig. 12)
   tilt.png      torso tilt and angular velocity, roll and pitch (Figs. 10, 11)
   distance.png  forward distance and lateral drift over time (Fig. 9)
   strip.png     stick figures seen from the side and from the front (Fig. 13)
@@ -43,9 +44,32 @@ def joint_figure(header, ticks, out, t0, t1):
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7, ncol=4, loc="upper right")
     axes[-1].set_xlabel("time (s)")
-    fig.suptitle("Joint angles while walking (cf. Fig. 12): pitch joints anti-phase, roll joints in phase")
+    fig.suptitle("Joint angles while walking: pitch joints anti-phase, roll joints in phase")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "joints.png"), dpi=90)
+    plt.close(fig)
+
+
+# Fig. 12's signals: the coupled neurons' outputs θ_n (Table 1 numbers), right and left.
+CPG_PAIRS = [("hip-x (hip pitch)", 1, 3), ("knee", 2, 4), ("ankle-x (ankle pitch)", 7, 8),
+             ("hip-y (hip roll)", 5, 6), ("ankle-y (ankle roll)", 9, 10)]
+
+
+def cpg_figure(ticks, out, t0, t1):
+    sel = [k for k in ticks if t0 <= k["t"] <= t1]
+    t = [k["t"] for k in sel]
+    fig, axes = plt.subplots(len(CPG_PAIRS), 1, figsize=(9, 10), sharex=True)
+    for ax, (label, right, left) in zip(axes, CPG_PAIRS):
+        ax.plot(t, [k["theta"][right - 1] for k in sel], color="tab:red", label=f"right θ{right}")
+        ax.plot(t, [k["theta"][left - 1] for k in sel], color="tab:blue", label=f"left θ{left}")
+        ax.set_ylabel(label, fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper right")
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle("Output of the coupled neurons while walking (cf. Fig. 12): x-joints anti-phase between the legs, "
+                 "y-joints in phase", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "cpg.png"), dpi=90)
     plt.close(fig)
 
 
@@ -141,10 +165,11 @@ def main():
     if t1 <= t0:
         t0, t1 = 0.0, t_end
     joint_figure(header, ticks, a.out, t0, t1)
+    cpg_figure(ticks, a.out, t0, t1)
     tilt_figure(ticks, a.out)
     distance_figure(ticks, a.out)
     strip_figure(header, ticks, a.out, a.frames, t0, t1)
-    print(f"wrote joints.png, tilt.png, distance.png, strip.png to {a.out}")
+    print(f"wrote joints.png, cpg.png, tilt.png, distance.png, strip.png to {a.out}")
 
 
 if __name__ == "__main__":
