@@ -3,9 +3,14 @@
 # Sourced, not run.
 
 EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# What building and running need (with libjs-three for the 3D replay and the dashboard,
+# python3-pil for animate.py's GIFs).
 EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-dev nlohmann-json3-dev
                catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib openmpi-bin libopenmpi-dev
-               slurm-wlm munge)
+               slurm-wlm munge libjs-three python3-pil)
+# What the tests need on top: headless Chromium and its driver for browser_check, ffmpeg
+# for animate.py's MP4s.
+EROS_TEST_PACKAGES=(chromium chromium-driver ffmpeg)
 
 # Installs the Debian packages that are missing (apt-get; sudo when not root): the
 # arguments, or EROS_PACKAGES without any.

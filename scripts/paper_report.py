@@ -18,6 +18,7 @@ import math
 import os
 import statistics
 import sys
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import eroslib  # noqa: E402
@@ -174,8 +175,8 @@ def report(args):
     if timings:
         total = sum(timings.values())
         w("")
-        w(f"Reproduced in {total / 60:.1f} min on {os.cpu_count()} cores ("
-          + ", ".join(f"{k} {v:.0f} s" for k, v in timings.items()) + ").")
+        w(f"Reproduced on {time.strftime('%Y-%m-%d', time.gmtime())} in {total / 60:.1f} min on "
+          f"{os.cpu_count()} cores after the build (" + ", ".join(f"{k} {v:.0f} s" for k, v in timings.items()) + ").")
     w("")
     w("| # | the paper says | figure | we measure | verdict |")
     w("|---|---|---|---|---|")
@@ -323,7 +324,7 @@ def report(args):
     w("- **ODE vs Bullet**: the paper simulated in ODE; our physics is Bullet with the servos' PD law "
       "and the contacts solved to convergence, checked against a 0.5 ms reference (docs/physics.md).")
     w("")
-    w("Inputs: `" + "`, `".join(os.path.relpath(p, os.path.dirname(os.path.abspath(args.out)))
+    w("Inputs (`raw/` is not kept in git; reproduce_paper.sh makes it): `" + "`, `".join(os.path.relpath(p, os.path.dirname(os.path.abspath(args.out)))
                               for p in (args.evolution, args.sls, args.trace)) + "`.")
     return "\n".join(out) + "\n"
 

@@ -14,6 +14,7 @@ out="$EROS_ROOT/results/raw/evolution.jsonl"
 mkdir -p "$(dirname "$out")"
 if [ $# -eq 0 ] && [ -f "$out.checkpoint.json" ] && ! tail -n 1 "$out" | grep -q '"status":"finished"'; then
   echo "eros: resuming the unfinished evolution in $out" >&2
+  echo "eros: watch it live with /usr/bin/python3 scripts/dashboard.py $out (then open http://127.0.0.1:8765)" >&2
   "$EROS_ROOT/build/eros" evolve --resume "$out"
 else
   if [ -f "$out" ]; then  # a finished (or foreign) evolution: keep it under a dated name
@@ -22,6 +23,7 @@ else
     [ -f "$out.checkpoint.json" ] && mv "$out.checkpoint.json" "$kept.checkpoint.json"
     echo "eros: kept the previous evolution as $kept" >&2
   fi
+  echo "eros: watch it live with /usr/bin/python3 scripts/dashboard.py $out (then open http://127.0.0.1:8765)" >&2
   "$EROS_ROOT/build/eros" evolve --out "$out" "$@"
 fi
 /usr/bin/python3 "$EROS_ROOT/scripts/plot_fitness.py" "$out" --out "$EROS_ROOT/results/raw/fig8.png"

@@ -5,7 +5,7 @@
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 eros_usage "$0" "$@"
-eros_install_packages
+eros_install_packages "${EROS_PACKAGES[@]}" "${EROS_TEST_PACKAGES[@]}"
 if [ "${1:-}" = "--sanitize" ]; then
   dir="$EROS_ROOT/build-sanitize"
   eros_build "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEROS_SANITIZE=ON

@@ -110,4 +110,14 @@ if(EROS_PYTHON)
   set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
   set_tests_properties(eroslib_check scripts_check PROPERTIES LABELS "e2e;slow")
+  # The 3D replay page and the live dashboard in headless Chromium over WebDriver (software
+  # WebGL); skipped without chromium, chromedriver or Pillow. Its own deadline is 240 s.
+  add_test(NAME browser_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/browser_check.py
+                                      $<TARGET_FILE:eros>)
+  set_tests_properties(browser_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # The paper's reproduction, small (two seeds of 60 generations, 10 SLS seeds) into a scratch
+  # folder: every figure and REPORT.md are made, and the report has all its claims.
+  add_test(NAME reproduce_paper_quick COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/reproduce_check.py
+                                              $<TARGET_FILE:eros>)
+  set_tests_properties(reproduce_paper_quick PROPERTIES LABELS "e2e;slow" TIMEOUT 600)
 endif()

@@ -2,7 +2,7 @@
 """Every script in scripts/, scripts/examples/ (and its slurm/) and tests/scripts/ is executable, starts
 with the project's shebang (#!/usr/bin/python3 or #!/usr/bin/env bash) and answers
 --help with its usage (exit 0, nothing built or run), from any working directory.
-scripts/eroslib.py and tests/scripts/checklib.py are modules (no shebang, not executable);
+scripts/eroslib.py, scripts/viewerlib.py and tests/scripts/checklib.py are modules (no shebang, not executable);
 scripts/lib.sh is sourced.
 
     /usr/bin/python3 tests/scripts/scripts_check.py
@@ -19,7 +19,8 @@ ROOT = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..")
 FOLDERS = ["scripts", os.path.join("scripts", "examples"), os.path.join("scripts", "examples", "slurm"),
            os.path.join("tests", "scripts")]
 SHEBANG = {".py": "#!/usr/bin/python3", ".sh": "#!/usr/bin/env bash", ".sbatch": "#!/usr/bin/env bash"}
-MODULES = {os.path.join("scripts", "eroslib.py"), os.path.join("tests", "scripts", "checklib.py")}
+MODULES = {os.path.join("scripts", "eroslib.py"), os.path.join("scripts", "viewerlib.py"),
+           os.path.join("tests", "scripts", "checklib.py")}
 SOURCED = {os.path.join("scripts", "lib.sh")}
 
 

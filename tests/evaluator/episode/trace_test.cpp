@@ -1,7 +1,12 @@
 #include "evaluator/episode/trace.hpp"
 
+#include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <streambuf>
+
+#include <nlohmann/json.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -57,4 +62,54 @@ TEST_CASE("trace: a failed write throws, and the complete lines before it are co
   CHECK(writer.complete_lines() == 3);
   CHECK(writer.complete_bytes() == third_line_end);
   CHECK(full.taken().substr(0, third_line_end) == whole.str().substr(0, third_line_end));
+}
+
+TEST_CASE("trace: the header and every tick have exactly the fields docs/events.md documents") {
+  // The doc's "## Traces" tables: "### trace_header" and "### a tick", rows "| field | type | meaning |"
+  // (a row may name several fields, "a, b").
+  std::map<std::string, std::set<std::string>> documented;
+  std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
+  REQUIRE(doc);
+  std::string line, kind;
+  bool in_traces = false;
+  while (std::getline(doc, line)) {
+    if (line.rfind("## ", 0) == 0) in_traces = line.rfind("## Traces", 0) == 0;
+    if (!in_traces) continue;
+    if (line.rfind("### ", 0) == 0) kind = line.substr(4);
+    else if (!kind.empty() && line.rfind("| ", 0) == 0) {
+      std::string fields = line.substr(2, line.find(" |", 2) - 2);
+      if (fields == "field" || fields.find("---") != std::string::npos) continue;
+      for (std::size_t start = 0; start <= fields.size();) {
+        const std::size_t comma = std::min(fields.find(", ", start), fields.size());
+        documented[kind].insert(fields.substr(start, comma - start));
+        start = comma + 2;
+      }
+    }
+  }
+  REQUIRE(documented.count("trace_header") == 1);
+  REQUIRE(documented.count("a tick") == 1);
+  for (const double roughness_m : {0.0, 0.005}) {
+    INFO("roughness " << roughness_m);
+    evaluator::EpisodeSettings settings;
+    settings.seconds = 0.1;
+    settings.terrain.roughness_m = roughness_m;
+    const evaluator::EpisodeModel model(test::eros_model(), settings);
+    std::ostringstream out;
+    evaluator::TraceWriter writer(out, model);
+    evaluator::run_episode(model, evaluator::WalkingProblem::default_genome(),
+                           [&](const evaluator::EpisodeData& d) { writer.tick(d); });
+    std::istringstream lines(out.str());
+    std::string text;
+    int count = 0;
+    while (std::getline(lines, text)) {
+      const auto j = nlohmann::json::parse(text);
+      std::set<std::string> keys;
+      for (const auto& [key, value] : j.items()) keys.insert(key);
+      std::set<std::string> expected = documented[count == 0 ? "trace_header" : "a tick"];
+      if (count == 0 && roughness_m == 0) expected.erase("terrain");  // only on uneven ground
+      CHECK(keys == expected);
+      ++count;
+    }
+    CHECK(count == 1 + 25);
+  }
 }

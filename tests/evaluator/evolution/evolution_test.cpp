@@ -85,6 +85,7 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
   REQUIRE(doc);
   std::string line, kind;
   while (std::getline(doc, line)) {
+    if (line.rfind("## Traces", 0) == 0) break;  // the trace's own tables (trace_test.cpp checks them)
     if (line.rfind("### ", 0) == 0) kind = line.substr(4);
     else if (!kind.empty() && line.rfind("| ", 0) == 0) {
       const std::string field = line.substr(2, line.find(" |", 2) - 2);
