@@ -71,9 +71,13 @@ int bench_command(int argc, char** argv) {
   auto show = [&](int stage, const std::string& what, int repeat, int repeats) {
     const bool new_stage = what != last_what;
     last_what = what;
+    // The share done counts stages as equal: a rough ETA, since the figures differ in cost.
+    const double done = (stage - 1 + (repeat - 1) / static_cast<double>(repeats)) / stages;
+    const double elapsed_s = progress->elapsed_s();
+    const std::string eta = done > 0 ? duration_text(elapsed_s * (1 - done) / done) : "?";
     progress->show("stage " + std::to_string(stage) + "/" + std::to_string(stages) + "  " + what + "  repeat " +
                        std::to_string(repeat) + "/" + std::to_string(repeats) + "  elapsed " +
-                       duration_text(progress->elapsed_s()),
+                       duration_text(elapsed_s) + "  ETA ~" + eta,
                    new_stage);
   };
 
