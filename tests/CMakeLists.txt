@@ -18,6 +18,7 @@ add_executable(eros_tests
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp
   evaluator/episode/terrain_episode_test.cpp
+  evaluator/episode/swing_lift_test.cpp
   evaluator/episode/stability_learning_test.cpp
   evaluator/episode/disturbance_test.cpp
   evaluator/episode/settings_json_test.cpp

@@ -77,6 +77,7 @@ void fields(cpg::WalkingDesign& s, V&& visit) {
   visit("pitch_rate_filter_s", s.pitch_rate_filter_s, "s: low-pass on that gyro signal (0: none)");
   visit("hip_roll_per_torso_roll", s.hip_roll_per_torso_roll, "rad/rad: fixed feedback of torso roll into both hips");
   visit("hip_yaw_per_torso_yaw", s.hip_yaw_per_torso_yaw, "rad/rad: heading hold in both hips");
+  visit("swing_lift_rad", s.swing_lift_rad, "rad: extra knee flexion while the leg's knee signal is negative (its swing; full from Θ = −0.3), the hip and the ankle taking half each (0: no lift)");
   visit("ramp_start_s", s.ramp_start_s, "s: the oscillation's cosine ramp starts");
   visit("ramp_end_s", s.ramp_end_s, "s: and ends");
 }

@@ -1,5 +1,6 @@
 #include "robot_model/cpg/walking_controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -16,10 +17,14 @@ constexpr int kShoulderRollR = 11, kShoulderPitchR = 12, kShoulderPitchL = 13, k
 std::string validate(const WalkingDesign& d) {
   if (std::string why = validate(d.oscillator); !why.empty()) return why;
   if (!(std::isfinite(d.pitch_rate_filter_s) && d.pitch_rate_filter_s >= 0)) return "pitch_rate_filter_s must be >= 0";
+  if (!(std::isfinite(d.swing_lift_rad) && d.swing_lift_rad >= 0 && d.swing_lift_rad <= 0.5))
+    return "swing_lift_rad must be in [0, 0.5] rad";
   if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
     return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
   return {};
 }
+
+double swing_share(double knee_theta) { return std::clamp(-knee_theta / kSwingFullTheta, 0.0, 1.0); }
 
 WalkingController::WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design)
     : model_(model), design_(design), joint_of_table1_(kCpgJoints + 1, -1) {
@@ -58,8 +63,13 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
 
   for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
                                         std::array{kHipPitchL, kKneeL, kAnklePitchL}}) {
-    const double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
-    const double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
+    double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
+    double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
+    if (d.swing_lift_rad > 0) {  // skipped at 0, so the default walk stays bit for bit the same
+      const double lift_rad = d.swing_lift_rad * swing_share(theta(knee));
+      knee_angle -= lift_rad;  // the knee flexes toward its negative limit
+      hip_pitch += 0.5 * lift_rad;  // thigh forward by half, shank back by half: the foot rises under the hip
+    }
     out[joint_of(hip)] = hip_pitch + pitch_feedback;
     out[joint_of(knee)] = knee_angle;
     // Foot-flat: the ankle cancels hip + knee (taken before feedback), plus a small CPG part.

@@ -12,6 +12,15 @@
 
 namespace eros::cpg {
 
+/// The knee signal at which the swing lift is full. Every genome measured so far swings its
+/// knee Θ to about ±0.45; from −0.3 on the lift holds, a plateau across mid-swing.
+constexpr double kSwingFullTheta = 0.3;
+
+/// How far into its swing a leg is, 0..1, from its own knee signal Θ (ramped): the knee
+/// signal is negative while the foot is off the ground in 64–100 % of the swing ticks of the
+/// four walkers measured (docs/controller.md); a sole-load indicator was tried and fell.
+double swing_share(double knee_theta);
+
 /// Fixed design: everything about the walk that the genome (S1–S7) does not set.
 struct WalkingDesign {
   MatsuokaParameters oscillator;
@@ -31,6 +40,10 @@ struct WalkingDesign {
   double pitch_rate_filter_s = 0.02;                ///< first-order low-pass on the gyro (0: none)
   double hip_roll_per_torso_roll = -0.2707;         ///< rad per rad, both hips
   double hip_yaw_per_torso_yaw = -0.0813;           ///< rad per rad, both hips: holds the heading
+  // Swing-phase foot lift (docs/controller.md, "Swing lift"): extra knee flexion while the
+  // leg's own knee signal is negative, which is its swing; the hip and the ankle take half
+  // each so the sole rises level under the hip. 0: off, the walk of the paper's design.
+  double swing_lift_rad = 0;  ///< rad: extra knee flexion at full swing (knee Θ ≤ −kSwingFullTheta)
   // Start-up: the oscillating part is blended in with a cosine ramp.
   double ramp_start_s = 0.5, ramp_end_s = 2.8103;
 };
