@@ -21,6 +21,10 @@ struct FitnessWeights {
 struct FitnessSettings {
   FitnessWeights weights;
   double target_velocity_mps = 0.5;  ///< v_target, above what the robot reaches so the term keeps rewarding speed
+  /// Scale of the fall penalty (ε1 + ε2)·threshold: 1 ranks every fall behind every upright robot
+  /// that covered the same distance; 0 charges a fall only the rest of the planned time at the
+  /// threshold tilt, so a walker that falls late after walking far can beat one that stands still.
+  double fall_penalty_scale = 1.0;
 };
 
 std::string validate(const FitnessSettings& settings);

@@ -94,6 +94,7 @@ template <class V>
 void fields(FitnessSettings& s, V&& visit) {
   visit.inline_fields(s.weights);
   visit("target_velocity_mps", s.target_velocity_mps, "m/s: v_target of the shortfall max(0, v_target − v̄)");
+  visit("fall_penalty_scale", s.fall_penalty_scale, "scale of the fall penalty (ε1 + ε2)·max tilt (1: every fall ranks behind every upright robot as far; 0: a fall costs only the rest of the time at the threshold tilt, distance before it counts)");
 }
 
 template <class V>

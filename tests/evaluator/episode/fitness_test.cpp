@@ -44,6 +44,26 @@ TEST_CASE("a fallen robot never scores better than an upright one with the same 
   CHECK(early.finish(distance, true, 3.0).total > f.total);
 }
 
+TEST_CASE("fall_penalty_scale 0 scores a fall by the distance before it and the time left") {
+  FitnessSettings settings;
+  settings.fall_penalty_scale = 0;
+  // Walked 3 m level, fell at 6 s of 9: the tilt terms charge 3 s at the threshold, no penalty.
+  FitnessAccumulator walker(settings, 9.0, 0.7);
+  for (int i = 0; i < 600; ++i) walker.add_tick(0.01, 0.0, 0.0, 0);
+  const Fitness f = walker.finish(3.0, true, 6.0);
+  CHECK(f.fall_penalty == 0);
+  CHECK(f.total == Approx(0.6 * 0.7 * 3.0 / 9.0 + 0.7 * (0.5 - 3.0 / 9.0)));
+  // It beats an upright robot that walks in place (0.5 m), which it does not with the default scale.
+  FitnessAccumulator stander(settings, 9.0, 0.7);
+  for (int i = 0; i < 900; ++i) stander.add_tick(0.01, 0.0, 0.0, 0);
+  CHECK(f.total < stander.finish(0.5, false, 9.0).total);
+  FitnessAccumulator walker_paper(FitnessSettings{}, 9.0, 0.7);
+  for (int i = 0; i < 600; ++i) walker_paper.add_tick(0.01, 0.0, 0.0, 0);
+  CHECK(walker_paper.finish(3.0, true, 6.0).total > stander.finish(0.5, false, 9.0).total);
+  settings.fall_penalty_scale = -1;
+  CHECK_FALSE(validate(settings).empty());
+}
+
 TEST_CASE("invalid results get the worst fitness") {
   const Fitness worst = FitnessAccumulator::worst(FitnessSettings{}, 0.7);
   CHECK(worst.total == kInvalidFitness);
