@@ -77,6 +77,7 @@ void fields(cpg::WalkingDesign& s, V&& visit) {
   visit("pitch_rate_filter_s", s.pitch_rate_filter_s, "s: low-pass on that gyro signal (0: none)");
   visit("hip_roll_per_torso_roll", s.hip_roll_per_torso_roll, "rad/rad: fixed feedback of torso roll into both hips");
   visit("hip_yaw_per_torso_yaw", s.hip_yaw_per_torso_yaw, "rad/rad: heading hold in both hips");
+  visit("swing_lift_rad", s.swing_lift_rad, "rad: extra knee flexion while the leg's knee signal is negative (its swing; full from Θ = −0.3), the hip and the ankle taking half each (0: no lift)");
   visit("ramp_start_s", s.ramp_start_s, "s: the oscillation's cosine ramp starts");
   visit("ramp_end_s", s.ramp_end_s, "s: and ends");
 }
@@ -93,6 +94,7 @@ template <class V>
 void fields(FitnessSettings& s, V&& visit) {
   visit.inline_fields(s.weights);
   visit("target_velocity_mps", s.target_velocity_mps, "m/s: v_target of the shortfall max(0, v_target − v̄)");
+  visit("fall_penalty_scale", s.fall_penalty_scale, "scale of the fall penalty (ε1 + ε2)·max tilt (1: every fall ranks behind every upright robot as far; 0: a fall costs only the rest of the time at the threshold tilt, distance before it counts)");
 }
 
 template <class V>
