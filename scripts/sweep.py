@@ -153,13 +153,20 @@ class Progress:
         self.first = None  # (generations, episodes) already done when the sweep started: resumed points
         self.stop_event = threading.Event()
         self.lock = threading.Lock()
+        self.seen = {}  # events path -> ((size, mtime), its point_progress): only changed files are read again
         self.thread = threading.Thread(target=self._loop, daemon=True)
 
     def line(self):
         done = gens = total = episodes = 0
         best = None
         for index, _, config, _, events_path in self.tasks:
-            g, t, e, b = point_progress(read_events(events_path), config)
+            try:
+                stamp = (os.path.getsize(events_path), os.path.getmtime(events_path))
+            except OSError:
+                stamp = None  # not written yet
+            if self.seen.get(events_path, (None,))[0] != stamp or stamp is None:
+                self.seen[events_path] = (stamp, point_progress(read_events(events_path), config))
+            g, t, e, b = self.seen[events_path][1]
             gens, total, episodes = gens + min(g, t), total + t, episodes + e
             done += g >= t
             if b is not None and (best is None or b < best[0]):
