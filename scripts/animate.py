@@ -24,7 +24,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+import viewerlib  # noqa: E402
 
 PROG = "animate"
 CONTACT_N = 0.5          # a sole sensor with more normal force than this is in contact
@@ -50,39 +50,13 @@ def fail(message):
 # --- the trace ---------------------------------------------------------------------------------
 
 def load(path):
-    """(header, ticks, result) of a schema-2 trace; exits with a message otherwise."""
+    """(header, ticks, result) of a schema-2 trace (viewerlib's checks); exits with a message otherwise."""
     if not os.path.isfile(path):
         fail(f"{path}: " + ("not a file" if os.path.exists(path) else "no such file"))
-    # As eroslib.read_trace, but a trace cut short (a full disk: no closing line) may also
-    # end inside a line, which is left out.
     try:
-        lines = eroslib.read_json_lines(path, growing=True)
-    except UnicodeDecodeError as e:
-        fail(f"{path}: not an eros trace (not text: {e.reason})")
-    except ValueError as e:  # a line that is not JSON: the message names the file and line
+        return viewerlib.load_trace(path)
+    except viewerlib.ViewerError as e:
         fail(str(e))
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    if not lines or not all(isinstance(line, dict) for line in lines) or lines[0].get("event") != "trace_header":
-        fail(f"{path}: not an eros trace (no trace_header line)")
-    header = lines[0]
-    result = lines[-1] if len(lines) > 1 and lines[-1].get("event") == "trace_result" else None
-    ticks = lines[1:-1] if result is not None else lines[1:]
-    if not ticks:
-        fail(f"{path}: the trace has no ticks")
-    if "link_shapes" not in header or "links" not in header:
-        fail(f"{path}: a schema-{header.get('schema', 1)} trace without link shapes: "
-             "trace the episode again with this eros (eros eval --trace)")
-    names = header["links"]
-    shapes = {entry.get("name"): entry.get("shapes", []) for entry in header["link_shapes"]}
-    if not names or any(name not in shapes for name in names):
-        fail(f"{path}: the header's link_shapes do not name every link")
-    for number, tick in enumerate(ticks, 2):
-        poses = tick.get("link_poses") if isinstance(tick, dict) else None
-        if (not isinstance(tick.get("t"), (int, float)) or not isinstance(poses, list) or len(poses) != len(names)
-                or any(not isinstance(p, list) or len(p) != 7 for p in poses)):
-            fail(f"{path}:{number}: a tick without its time or one [x,y,z,qx,qy,qz,qw] pose per link")
-    return header, ticks, result
 
 
 def rotation(q):

@@ -61,22 +61,13 @@ class BadEvent(ValueError):
     """An event the dashboard cannot use (the message says what is missing)."""
 
 
-def gene_list(run_event):
-    """[{name, min, max}] of a run: its `genes`, or S1..S7 in the episode's range (older files)."""
-    if "genes" in run_event:
-        return [{"name": g["name"], "min": g["min"], "max": g["max"]} for g in run_event["genes"]]
-    r = run_event["settings"]["episode"]["genes"]
-    return [{"name": f"S{i}", "min": r["min"], "max": r["max"]} for i in range(1, 8)]
-
-
 class Run:
     """One run of an events file, from its `run` event on."""
 
     def __init__(self, event):
         try:
-            f = event["settings"]["episode"]["fitness"]
-            self.eps = (float(f["epsilon_pitch"]), float(f["epsilon_roll"]), float(f["epsilon_velocity"]))
-            self.genes = gene_list(event)
+            self.eps = eroslib.fitness_weights(event)
+            self.genes = [{"name": name, "min": lo, "max": hi} for name, lo, hi in eroslib.run_genes(event)]
         except (KeyError, TypeError, ValueError) as e:
             raise BadEvent(f"a run event without its settings.episode.fitness or genes ({e})") from None
         settings = event.get("settings", {})
@@ -94,11 +85,11 @@ class Run:
         try:
             g = int(event["generation"])
             b = event["best_fitness"]
-            e1, e2, e3 = self.eps
+            stability, speed = eroslib.fig8_parts(self.eps, b)
             record = {
                 "total": float(b["total"]),
-                "stability": e1 * float(b["tilt_pitch"]) + e2 * float(b["tilt_roll"]),
-                "speed": e3 * float(b["velocity_shortfall"]),
+                "stability": stability,
+                "speed": speed,
                 "mean": float(event["mean_fitness"]),
                 "genome": [float(x) for x in event["best_genome"]],
                 "best_id": event.get("best_id"),

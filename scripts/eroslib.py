@@ -451,17 +451,59 @@ def read_json_lines(path, growing=False):
 
 # --- matplotlib --------------------------------------------------------------------------------
 
-def read_trace(path):
+def run_genes(run_event):
+    """[(name, min, max)] of a run event: its `genes`, or S1..S7 in the episode's gene range
+    (files from before the run event named them)."""
+    if "genes" in run_event:
+        return [(g["name"], g["min"], g["max"]) for g in run_event["genes"]]
+    r = run_event["settings"]["episode"]["genes"]
+    return [(f"S{i}", r["min"], r["max"]) for i in range(1, 8)]
+
+
+def fitness_weights(run_event):
+    """(ε1, ε2, ε3) of a run event's episode fitness (Eq. 10)."""
+    f = run_event["settings"]["episode"]["fitness"]
+    return float(f["epsilon_pitch"]), float(f["epsilon_roll"]), float(f["epsilon_velocity"])
+
+
+def fig8_parts(weights, fitness):
+    """Fig. 8's (stability, speed) parts of a fitness: ε1·σ̄_pitch + ε2·σ̄_roll and ε3·v̄′."""
+    e1, e2, e3 = weights
+    return (e1 * float(fitness["tilt_pitch"]) + e2 * float(fitness["tilt_roll"]),
+            e3 * float(fitness["velocity_shortfall"]))
+
+
+class TraceError(ValueError):
+    """A file that is not a readable eros trace; the message names it and says why."""
+
+
+def parse_trace(path):
     """An `eros eval --trace` file as (header, ticks, result): result is the closing
-    trace_result line (None in a trace cut short). Exits with a message if it is not a trace."""
-    lines = read_json_lines(path)
-    if not lines or lines[0].get("event") != "trace_header":
-        sys.exit(f"{path}: not an eros trace (no trace_header line)")
+    trace_result line, None in a trace cut short (a full disk, a kill), whose half-written
+    last line is left out. TraceError if it is not a trace."""
+    try:
+        lines = read_json_lines(path, growing=True)
+    except UnicodeDecodeError:
+        raise TraceError(f"{path}: not an eros trace (not text)") from None
+    except OSError as e:
+        raise TraceError(f"cannot read {path}: {e.strerror}") from None
+    except ValueError as e:  # a line before the last that is not JSON: the message names it
+        raise TraceError(str(e)) from None
+    if not lines or not all(isinstance(line, dict) for line in lines) or lines[0].get("event") != "trace_header":
+        raise TraceError(f"{path}: not an eros trace (no trace_header line)")
     result = lines[-1] if len(lines) > 1 and lines[-1].get("event") == "trace_result" else None
     ticks = lines[1:-1] if result is not None else lines[1:]
     if not ticks:
-        sys.exit(f"{path}: the trace has no ticks")
+        raise TraceError(f"{path}: the trace has no ticks")
     return lines[0], ticks, result
+
+
+def read_trace(path):
+    """parse_trace for a script's main: exits with the message if it is not a trace."""
+    try:
+        return parse_trace(path)
+    except TraceError as e:
+        sys.exit(str(e))
 
 
 def pyplot():

@@ -31,7 +31,7 @@ def main():
         if e["event"] == "run":
             r["seed"] = e["seed"]
             r["seconds"] = e.get("settings", {}).get("episode", {}).get("seconds")
-            r["genes"] = [g["name"] for g in e.get("genes", [])] or [f"S{i}" for i in range(1, 8)]
+            r["genes"] = [name for name, _, _ in eroslib.run_genes(e)]
         elif e["event"] == "evaluation":
             r["evaluations"][e["index"]] = e
         elif e["event"] == "generation":

@@ -59,13 +59,6 @@ def read_runs(path):
     return runs
 
 
-def parts(run, fitness):
-    """(stability, speed) parts of a fitness, with the run's ε (as scripts/plot_fitness.py)."""
-    f = run["run"]["settings"]["episode"]["fitness"]
-    stability = f["epsilon_pitch"] * fitness["tilt_pitch"] + f["epsilon_roll"] * fitness["tilt_roll"]
-    return stability, f["epsilon_velocity"] * fitness["velocity_shortfall"]
-
-
 def share_of_drop_by(values, generations, by):
     """The part of the whole drop (first - last) reached by generation `by` (1: all of it)."""
     drop = values[0] - values[-1]
@@ -82,8 +75,8 @@ def fig8(runs):
         g = [e["generation"] for e in gens]
         total = [e["best_fitness"]["total"] for e in gens]
         mean = [e["mean_fitness"] for e in gens]
-        stab = [parts(r, e["best_fitness"])[0] for e in gens]
-        speed = [parts(r, e["best_fitness"])[1] for e in gens]
+        weights = eroslib.fitness_weights(r["run"])
+        stab, speed = zip(*(eroslib.fig8_parts(weights, e["best_fitness"]) for e in gens))
         best = r["evaluations"][gens[-1]["best_id"]]
         at_early = [e for e in gens if e["generation"] <= EARLY_GENERATION][-1]
         early_best = r["evaluations"].get(at_early["best_id"])

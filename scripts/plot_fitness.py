@@ -21,14 +21,6 @@ import eroslib  # noqa: E402
 plt = eroslib.pyplot()
 
 
-def gene_list(run_event):
-    """[(name, min, max)] of a run: its `genes`, or S1..S7 in the episode's range for older files."""
-    if "genes" in run_event:
-        return [(g["name"], g["min"], g["max"]) for g in run_event["genes"]]
-    r = run_event["settings"]["episode"]["genes"]
-    return [(f"S{i}", r["min"], r["max"]) for i in range(1, 8)]
-
-
 def read_runs(paths):
     """{(path, run_id): {"eps": (e1, e2, e3), "genes": [(name, lo, hi)], "generations": {g: generation event}}};
     partial last lines are skipped."""
@@ -43,21 +35,18 @@ def read_runs(paths):
         for event in events:
             key = (path, event.get("run_id", 0))
             if event.get("event") == "run":
-                f = event["settings"]["episode"]["fitness"]
-                runs[key] = {"eps": (f["epsilon_pitch"], f["epsilon_roll"], f["epsilon_velocity"]),
-                             "genes": gene_list(event), "generations": {}}
+                runs[key] = {"eps": eroslib.fitness_weights(event), "genes": eroslib.run_genes(event),
+                             "generations": {}}
             elif event.get("event") == "generation" and key in runs:
                 runs[key]["generations"][event["generation"]] = event
     return {k: v for k, v in runs.items() if v["generations"]}
 
 
 def parts(run):
-    e1, e2, e3 = run["eps"]
     gens = sorted(run["generations"])
     best = [run["generations"][g]["best_fitness"] for g in gens]
     total = [b["total"] for b in best]
-    stability = [e1 * b["tilt_pitch"] + e2 * b["tilt_roll"] for b in best]
-    speed = [e3 * b["velocity_shortfall"] for b in best]
+    stability, speed = zip(*(eroslib.fig8_parts(run["eps"], b) for b in best))
     population_mean = [run["generations"][g]["mean_fitness"] for g in gens]
     return gens, total, stability, speed, population_mean
 

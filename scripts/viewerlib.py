@@ -78,33 +78,11 @@ def load_trace(path):
     if os.path.isdir(path):
         raise ViewerError(f"{path} is a directory, not a trace")
     try:
-        header, ticks, result = eroslib.read_trace(path)
-    except SystemExit as e:  # read_trace exits with a message for a file that is not a trace
-        raise ViewerError(str(e.code)) from None
-    except OSError as e:
-        raise ViewerError(f"cannot read {path}: {e.strerror}") from None
-    except UnicodeDecodeError:
-        raise ViewerError(f"{path} is not an eros trace (not text)") from None
-    except (AttributeError, TypeError):  # a JSON line that is not an object
-        raise ViewerError(f"{path}: not an eros trace (its first line is not a trace_header object)") from None
-    except ValueError as e:
-        header, ticks, result = _cut_short(path, e)
+        header, ticks, result = eroslib.parse_trace(path)
+    except eroslib.TraceError as e:
+        raise ViewerError(str(e)) from None
     check_trace(path, header, ticks)
     return header, ticks, result
-
-
-def _cut_short(path, error):
-    """A trace whose last line is half written (cut short: a full disk, a kill): its complete
-    lines, without a result. ViewerError if a line before the last is not JSON either."""
-    try:
-        lines = eroslib.read_json_lines(path, growing=True)
-    except (OSError, ValueError):
-        raise ViewerError(f"{error} (is it an `eros eval --trace` file?)") from None
-    if not lines or not isinstance(lines[0], dict) or lines[0].get("event") != "trace_header":
-        raise ViewerError(f"{path}: not an eros trace (no trace_header line)")
-    if len(lines) < 2:
-        raise ViewerError(f"{path}: the trace has no ticks")
-    return lines[0], lines[1:], None
 
 
 def check_trace(path, header, ticks):
@@ -119,7 +97,8 @@ def check_trace(path, header, ticks):
         raise ViewerError(f"{path}: trace schema {schema} has no link shapes and link poses (schema {TRACE_SCHEMA} "
                           f"has): re-run `eros eval ... --trace {path}` with this eros to record them")
     links, shapes = header.get("links"), header.get("link_shapes")
-    if not isinstance(links, list) or not links or not isinstance(shapes, list) or len(shapes) != len(links):
+    if (not isinstance(links, list) or not links or not isinstance(shapes, list) or len(shapes) != len(links)
+            or any(not isinstance(entry, dict) or entry.get("name") != name for entry, name in zip(shapes, links))):
         raise ViewerError(f"{path}: the header's links and link_shapes do not match")
     for shape_list in shapes:
         for shape in shape_list.get("shapes", []) if isinstance(shape_list, dict) else [None]:
