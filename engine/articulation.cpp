@@ -129,6 +129,72 @@ void Articulation::add_mass_matrix(double* out) const {
     for (int i = 0; i < 6; ++i) out[i * dofs_ + i] += 1;
 }
 
+void Articulation::add_free_forces(double* out) const {
+  // Newton–Euler with u̇ = 0, in the world frame: each body's angular and centre-of-mass
+  // accelerations from the velocities alone, the wrench each body then needs, and each
+  // velocity index's share of the wrenches of everything it moves (Jᵀ·wrench, from the
+  // leaves in). The base's coordinates are its angular velocity and its centre of mass's
+  // velocity, whose derivatives are the classical accelerations: zero here.
+  const int bodies = static_cast<int>(frames_.size());
+  btVector3 omega[kMaxBodies], velocity[kMaxBodies], alpha[kMaxBodies], acceleration[kMaxBodies];
+  btVector3 force[kMaxBodies], moment[kMaxBodies];  ///< needed wrench; moment about the world origin
+  const btVector3 zero(0, 0, 0);
+  omega[0] = fixed_base_ ? zero : body_.getBaseOmega();
+  velocity[0] = fixed_base_ ? zero : body_.getBaseVel();
+  alpha[0] = acceleration[0] = zero;
+  for (int b = 1; b < bodies; ++b) {
+    const int l = b - 1, parent = joints_[l].parent + 1;
+    const Frame& frame = frames_[b];
+    const btVector3& w = omega[parent];
+    const btVector3 rate = joints_[l].column >= 0 ? frame.axis * body_.getJointVel(l) : zero;
+    if (joints_[l].column >= 0 && !joints_[l].prismatic) {
+      // The pivot is a point of both bodies: the parent's velocity there, then the child's spin.
+      const btVector3 to_pivot = frame.pivot - frames_[parent].com, to_com = frame.com - frame.pivot;
+      const btVector3 pivot_velocity = velocity[parent] + w.cross(to_pivot);
+      omega[b] = w + rate;
+      velocity[b] = pivot_velocity + omega[b].cross(to_com);
+      alpha[b] = alpha[parent] + w.cross(rate);  // the axis turns with the parent
+      const btVector3 pivot_acceleration =
+          acceleration[parent] + alpha[parent].cross(to_pivot) + w.cross(pivot_velocity - velocity[parent]);
+      acceleration[b] = pivot_acceleration + alpha[b].cross(to_com) + omega[b].cross(velocity[b] - pivot_velocity);
+    } else {
+      // Prismatic (the slide `rate` along an axis carried by the parent) or fixed (no rate).
+      const btVector3 to_com = frame.com - frames_[parent].com;
+      omega[b] = w;
+      velocity[b] = velocity[parent] + w.cross(to_com) + rate;
+      alpha[b] = alpha[parent];
+      acceleration[b] = acceleration[parent] + alpha[parent].cross(to_com) +
+                        w.cross(velocity[b] - velocity[parent]) + w.cross(rate);
+    }
+  }
+  const bool gyroscopic = body_.getUseGyroTerm();
+  for (int b = 0; b < bodies; ++b) {
+    const btVector3 applied_force = b == 0 ? body_.getBaseForce() : body_.getLinkForce(b - 1);
+    const btVector3 applied_torque = b == 0 ? body_.getBaseTorque() : body_.getLinkTorque(b - 1);
+    const btMatrix3x3& inertia = frames_[b].inertia_world;
+    btVector3 torque = inertia * alpha[b] - applied_torque;  // about the centre of mass
+    if (gyroscopic) torque += omega[b].cross(inertia * omega[b]);
+    force[b] = acceleration[b] * mass_[b] - applied_force;
+    moment[b] = torque + frames_[b].com.cross(force[b]);
+  }
+  for (int b = bodies - 1; b >= 1; --b) {  // children come after their parents
+    const int l = b - 1, parent = joints_[l].parent + 1;
+    if (const int column = joints_[l].column; column >= 0) {
+      const Frame& frame = frames_[b];
+      const double needed = joints_[l].prismatic ? frame.axis.dot(force[b])
+                                                 : frame.axis.dot(moment[b] - frame.pivot.cross(force[b]));
+      out[column] += body_.getJointTorque(l) - needed;
+    }
+    force[parent] += force[b];
+    moment[parent] += moment[b];
+  }
+  if (!fixed_base_) {
+    const btVector3 about_base = moment[0] - frames_[0].com.cross(force[0]);
+    for (int i = 0; i < 3; ++i) out[i] -= about_base[i];
+    for (int i = 0; i < 3; ++i) out[3 + i] -= force[0][i];
+  }
+}
+
 void Articulation::add_jacobian_row(int link, const btVector3& point, const btVector3& linear, const btVector3& angular,
                                     double sign, double* row) const {
   // v(point) = v_base + ω_base × (point − c_base) + Σ joints a·q̇ × (point − pivot), ω = ω_base + Σ a·q̇.

@@ -32,6 +32,14 @@ class Articulation {
   /// six rows and columns are the identity, uncoupled.
   void add_mass_matrix(double* out) const;
 
+  /// Adds to `out` (dofs) the generalised force of everything but the constraints: the
+  /// applied forces and torques that Bullet accumulates on the body (gravity among them) and
+  /// the joint torques, less the velocity-product terms (centripetal, Coriolis and, when the
+  /// body uses it, gyroscopic), so that M·u̇ = out + the constraints' generalised force.
+  /// Reads the body's velocities and forces now; update() must have run. Bullet's own
+  /// articulated-body pass computes the same motion; this costs a tenth of it.
+  void add_free_forces(double* out) const;
+
   /// Writes into `row` (dofs) the Jacobian of `linear`·v(point) + `angular`·ω of body
   /// `link` (−1: the base), times `sign`, added to what is there: J·u is that velocity. A
   /// fixed base's columns stay zero.

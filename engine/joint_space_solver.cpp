@@ -59,19 +59,28 @@ void tree_solve(const double* l, const TreeIndex& tree, double* x) {  // x ← L
   }
 }
 
-double dot(const double* a, const double* b, int n) {
-  // Four running sums: independent chains the processor overlaps (the order is fixed, so
-  // the result is the same on every run).
-  double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+// Two lanes of doubles: GCC's vector extension, SSE2 on every x86-64.
+typedef double Lanes __attribute__((vector_size(16)));
+
+inline Lanes load(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);  // unaligned
+  return v;
+}
+
+inline double dot(const double* a, const double* b, int n) {
+  // Four running sums (s0..s3 over the indices 0..3 mod 4) as two pairs of lanes:
+  // independent chains the processor overlaps, in an order fixed by the code, so the
+  // result is the same on every run and every machine.
+  Lanes s01 = {0, 0}, s23 = {0, 0};
   int i = 0;
   for (; i + 4 <= n; i += 4) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-    s2 += a[i + 2] * b[i + 2];
-    s3 += a[i + 3] * b[i + 3];
+    s01 += load(a + i) * load(b + i);
+    s23 += load(a + i + 2) * load(b + i + 2);
   }
+  double s0 = s01[0];
   for (; i < n; ++i) s0 += a[i] * b[i];
-  return (s0 + s1) + (s2 + s3);
+  return (s0 + s01[1]) + (s23[0] + s23[1]);
 }
 
 btMultiBody* multibody_of(const btCollisionObject* object) {
@@ -102,13 +111,18 @@ TreeIndex::TreeIndex(const std::vector<int>& parents) : start_(parents.size() + 
 JointSpaceSolver::BodyCache& JointSpaceSolver::cache_of(const btMultiBody& body) {
   for (BodyCache& cache : bodies_)
     if (cache.body == &body) return cache;
+  // The free motion here (Articulation::add_free_forces) has no velocity damping: Bullet's
+  // would be drag this solver does not apply.
+  if (body.getLinearDamping() != 0 || body.getAngularDamping() != 0)
+    throw std::invalid_argument("joint-space solver: a multibody with Bullet's velocity damping (set it to 0)");
   Articulation articulation(body);
   TreeIndex tree(articulation.dof_parents());
   bodies_.push_back({&body, std::move(articulation), std::move(tree), {}});
   return bodies_.back();
 }
 
-void JointSpaceSolver::solveMultiBodyGroup(btCollisionObject**, int, btPersistentManifold** manifolds, int numManifolds,
+void JointSpaceSolver::solveMultiBodyGroup(btCollisionObject** objects, int numObjects, btPersistentManifold** manifolds,
+                                           int numManifolds,
                                            btTypedConstraint**, int numConstraints,
                                            btMultiBodyConstraint** multiBodyConstraints, int numMultiBodyConstraints,
                                            const btContactSolverInfo& info, btIDebugDraw*, btDispatcher*) {
@@ -128,6 +142,8 @@ void JointSpaceSolver::solveMultiBodyGroup(btCollisionObject**, int, btPersisten
     note(b);
   }
   for (int c = 0; c < numMultiBodyConstraints; ++c) note(multiBodyConstraints[c]->getMultiBodyA());
+  // A body touching nothing, servo-free, still falls: this solver integrates its free motion.
+  for (int o = 0; o < numObjects; ++o) note(multibody_of(objects[o]));
   for (btMultiBody* body : bodies) solve_body(*body, manifolds, numManifolds, multiBodyConstraints, numMultiBodyConstraints, info);
 }
 
@@ -224,9 +240,14 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
   const std::size_t square = static_cast<std::size_t>(dofs) * dofs;
   mass_.assign(square, 0.0);
   articulation.add_mass_matrix(mass_.data());
-  free_velocity_.assign(body.getVelocityVector(), body.getVelocityVector() + dofs);
+  // The step's momentum before constraints, M·u + h·(applied − velocity-product forces): the
+  // world leaves the free motion to this solver (engine/world.cpp), so u is the last step's.
+  start_velocity_.assign(body.getVelocityVector(), body.getVelocityVector() + dofs);
+  free_force_.assign(dofs, 0.0);
+  articulation.add_free_forces(free_force_.data());
   momentum_.resize(dofs);
-  for (int i = 0; i < dofs; ++i) momentum_[i] = dot(mass_.data() + i * dofs, free_velocity_.data(), dofs);
+  for (int i = 0; i < dofs; ++i)
+    momentum_[i] = dot(mass_.data() + i * dofs, start_velocity_.data(), dofs) + h * free_force_[i];
 
   servos_.clear();
   for (int c = 0; c < numConstraints; ++c) {
@@ -321,7 +342,7 @@ void JointSpaceSolver::solve_body(btMultiBody& body, btPersistentManifold** mani
     contact.point->m_appliedImpulseLateral1 = impulse_[contact.row + 1];
     contact.point->m_appliedImpulseLateral2 = impulse_[contact.row + 2];
   }
-  for (int d = 0; d < dofs; ++d) velocity_[d] -= free_velocity_[d];
+  for (int d = 0; d < dofs; ++d) velocity_[d] -= start_velocity_[d];
   body.applyDeltaVeeMultiDof(velocity_.data(), 1);
 }
 

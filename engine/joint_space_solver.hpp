@@ -95,7 +95,7 @@ class JointSpaceSolver final : public btMultiBodyConstraintSolver {
   std::vector<double> jacobian_;         ///< contact rows × dofs
   std::vector<double> reduced_;          ///< Z = L⁻ᵀ·Jᵀ, one contact row per row
   std::vector<double> delassus_;         ///< J·(M + servo terms)⁻¹·Jᵀ, rows × rows
-  std::vector<double> free_velocity_, momentum_, velocity_;
+  std::vector<double> start_velocity_, free_force_, momentum_, velocity_;
   std::vector<double> bias_, target_, impulse_;
 };
 

@@ -4,7 +4,35 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <LinearMath/btPoolAllocator.h>
+
 namespace eros::engine {
+namespace {
+
+// Under the joint-space solver the free motion (gravity, applied forces, velocity products)
+// is integrated by the solver with the servos and contacts (engine/joint_space_solver.hpp),
+// so the world skips Bullet's articulated-body pass, which would compute it a second time
+// and cost a fifth of a step. Everything else of Bullet's step stays as it is.
+class JointSpaceDynamicsWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+
+  void solveExternalForces(btContactSolverInfo& info) override {
+    forwardKinematics();
+    clearMultiBodyConstraintForces();
+    if (getNumConstraints() > 0)
+      throw std::invalid_argument("joint-space solver: rigid-body constraints are not supported");
+    const int count = m_multiBodyConstraints.size();
+    m_sortedMultiBodyConstraints.resize(count);
+    for (int c = 0; c < count; ++c) m_sortedMultiBodyConstraints[c] = m_multiBodyConstraints[c];
+    m_sortedMultiBodyConstraints.quickSort(btSortMultiBodyConstraintOnIslandPredicate());
+    m_solverMultiBodyIslandCallback->setup(&info, nullptr, 0, count ? &m_sortedMultiBodyConstraints[0] : nullptr, count,
+                                           getDebugDrawer());
+    m_constraintSolver->prepareSolve(getNumCollisionObjects(), getDispatcher()->getNumManifolds());
+  }
+};
+
+}  // namespace
 
 std::string to_string(WorldSettings::Solver solver) {
   return solver == WorldSettings::Solver::joint_space ? "joint_space" : "sequential_impulse";
@@ -46,6 +74,16 @@ World::World(const WorldSettings& settings, std::shared_ptr<const Heightfield> t
   collision_config_ = std::make_unique<btDefaultCollisionConfiguration>(info);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(collision_config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
+  // Spheres against the ground: one contact per local minimum of their distance
+  // (engine/sphere_ground.hpp), in both orders of a pair.
+  if (collision_config_->getCollisionAlgorithmPool()->getElementSize() <
+      static_cast<int>(SphereGroundCreateFunc::algorithm_size()))
+    throw std::logic_error("world: the sphere-ground algorithm does not fit Bullet's algorithm pool");
+  const int ground_type = terrain_ ? TERRAIN_SHAPE_PROXYTYPE : STATIC_PLANE_PROXYTYPE;
+  sphere_ground_ = std::make_unique<SphereGroundCreateFunc>(terrain_.get(), false);
+  ground_sphere_ = std::make_unique<SphereGroundCreateFunc>(terrain_.get(), true);
+  dispatcher_->registerCollisionCreateFunc(SPHERE_SHAPE_PROXYTYPE, ground_type, sphere_ground_.get());
+  dispatcher_->registerCollisionCreateFunc(ground_type, SPHERE_SHAPE_PROXYTYPE, ground_sphere_.get());
   if (settings.solver == WorldSettings::Solver::joint_space) {
     auto solver = std::make_unique<JointSpaceSolver>(settings.solver_iterations, settings.solver_tolerance_ns);
     joint_space_solver_ = solver.get();
@@ -53,8 +91,12 @@ World::World(const WorldSettings& settings, std::shared_ptr<const Heightfield> t
   } else {
     solver_ = std::make_unique<btMultiBodyConstraintSolver>();
   }
-  dynamics_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                         collision_config_.get());
+  if (joint_space_solver_)
+    dynamics_ = std::make_unique<JointSpaceDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                          collision_config_.get());
+  else
+    dynamics_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                           collision_config_.get());
   dynamics_->setGravity(btVector3(0, 0, static_cast<btScalar>(-settings.gravity_mps2)));
   dynamics_->getSolverInfo().m_numIterations = settings.solver_iterations;
 
@@ -114,6 +156,13 @@ btCollisionShape* World::own(std::unique_ptr<btCollisionShape> shape) {
 }
 
 btMultiBody* World::add_multibody(std::unique_ptr<btMultiBody> body) {
+  // The joint-space solver moves a body only when Bullet's islands hand it over, which they do
+  // through its colliders.
+  if (joint_space_solver_) {
+    bool collides = body->getBaseCollider() != nullptr;
+    for (int l = 0; l < body->getNumLinks(); ++l) collides = collides || body->getLink(l).m_collider != nullptr;
+    if (!collides) throw std::invalid_argument("world: under the joint-space solver a multibody needs a collider");
+  }
   dynamics_->addMultiBody(body.get());
   bodies_.push_back(std::move(body));
   return bodies_.back().get();

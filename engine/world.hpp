@@ -17,6 +17,7 @@
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
 #include "engine/joint_space_solver.hpp"
+#include "engine/sphere_ground.hpp"
 #include "engine/terrain.hpp"
 
 namespace eros::engine {
@@ -101,6 +102,7 @@ class World {
   long long steps_ = 0;
   std::unique_ptr<btDefaultCollisionConfiguration> collision_config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
+  std::unique_ptr<SphereGroundCreateFunc> sphere_ground_, ground_sphere_;  ///< registered on the dispatcher
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btMultiBodyConstraintSolver> solver_;
   JointSpaceSolver* joint_space_solver_ = nullptr;  ///< solver_ when it is one

@@ -3,6 +3,7 @@ add_executable(eros_tests
   engine/world_test.cpp
   engine/articulation_test.cpp
   engine/joint_space_solver_test.cpp
+  engine/sphere_ground_test.cpp
   robot_model/robot_model_test.cpp
   robot_model/joint_map_test.cpp
   robot_model/robot_test.cpp

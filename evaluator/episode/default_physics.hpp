@@ -12,7 +12,7 @@ inline engine::WorldSettings default_world() {
   engine::WorldSettings world;
   world.time_step_s = 0.004;
   world.solver = engine::WorldSettings::Solver::joint_space;
-  world.solver_iterations = 200;       // the most contact sweeps; a step needs about 25
+  world.solver_iterations = 50;        // the most contact sweeps; a step needs about 25 (agreement.md)
   world.solver_tolerance_ns = 1e-6;    // 1e-9 gives the same verdicts and ranks (agreement.md)
   world.ground_spinning_friction_m = 0.0019;
   return world;

@@ -1,5 +1,7 @@
 #include "engine/articulation.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <catch2/catch.hpp>
@@ -131,4 +133,47 @@ TEST_CASE("articulation: the velocity tree hangs each joint from its nearest mov
   eros::engine::Articulation articulation(*body);
   const std::vector<int> expected = {-1, 0, 1, 2, 3, 4, /*link 0*/ 5, /*link 2, under fixed link 1*/ 6, /*link 3*/ 6};
   CHECK(articulation.dof_parents() == expected);
+}
+
+TEST_CASE("articulation: the free forces give Bullet's articulated-body accelerations") {
+  // Gravity, a push on the base, a torque on a link and a joint torque, all while moving:
+  // M·u̇ = the free forces, with u̇ from Bullet's own pass (velocity damping off, as the
+  // joint-space solver requires).
+  for (const bool fixed_base : {false, true}) {
+    for (const bool gyroscopic : {true, false}) {
+      auto body = make_chain(fixed_base);
+      body->setLinearDamping(0);
+      body->setAngularDamping(0);
+      body->setUseGyroTerm(gyroscopic);
+      const btVector3 g(0, 0, -9.81);
+      body->addBaseForce(g * body->getBaseMass() + btVector3(0.4, -0.3, 0.2));
+      body->addBaseTorque(btVector3(0.01, 0.02, -0.03));
+      for (int l = 0; l < body->getNumLinks(); ++l) body->addLinkForce(l, g * body->getLinkMass(l));
+      body->addLinkTorque(2, btVector3(-0.02, 0.01, 0.005));
+      body->addJointTorque(0, 0.07);
+      eros::engine::Articulation articulation(*body);
+      const int n = articulation.dofs();
+      articulation.update();
+      std::vector<double> mass(n * n, 0.0), free(n, 0.0);
+      articulation.add_mass_matrix(mass.data());
+      articulation.add_free_forces(free.data());
+
+      btAlignedObjectArray<btScalar> r;
+      btAlignedObjectArray<btVector3> v;
+      btAlignedObjectArray<btMatrix3x3> m;
+      body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, r, v, m, false, false, false);
+      const double* acceleration = &r[body->getNumDofs()];  // Bullet's output: 6 base, then the joints
+      const int first = fixed_base ? 6 : 0;
+      double largest = 0;
+      for (int i = first; i < n; ++i) {
+        double product = 0;
+        for (int k = first; k < n; ++k) product += mass[i * n + k] * acceleration[k];
+        CHECK(free[i] == Approx(product).margin(1e-10));
+        largest = std::max(largest, std::abs(product));
+      }
+      CHECK(largest > 0.1);  // the comparison is of real forces, not of zeros
+      if (fixed_base)
+        for (int i = 0; i < 6; ++i) CHECK(free[i] == 0);
+    }
+  }
 }
