@@ -31,6 +31,9 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)  # urdfdom's own XML parser, used to name URDF errors
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(cxxopts REQUIRED)
+# cxxopts' regex build compiles six std::regex in every file that includes it, at start-up:
+# a third of `eros eval`'s start-up instructions. Its hand-written matcher does the same job.
+target_compile_definitions(cxxopts::cxxopts INTERFACE CXXOPTS_NO_REGEX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 

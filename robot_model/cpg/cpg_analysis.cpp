@@ -47,6 +47,7 @@ CpgOscillation analyse_cpg(const MatsuokaNetwork& network, const SynapseWeights&
   const long long steps = std::llround(seconds / h_s);
   const int joints = network.neurons() / 2;
   std::vector<std::vector<double>> theta(joints);
+  for (std::vector<double>& t : theta) t.reserve(static_cast<std::size_t>(std::max(0LL, steps - steps / 2)));
   for (long long s = 0; s < steps; ++s) {
     state.step(h_s);
     if (!state.finite()) return {};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "robot_model/cpg/runge_kutta_gill.hpp"
 
@@ -59,44 +60,97 @@ MatsuokaNetwork MatsuokaNetwork::eros(const MatsuokaParameters& parameters) {
 }
 
 MatsuokaState::MatsuokaState(const MatsuokaNetwork& network, const SynapseWeights& genome, double initial_kick)
-    : network_(&network) {
-  const int n = network.neurons();
-  for (const Synapse& s : network.synapses()) {
-    weights_.push_back(genome[s.group]);
-    sources_.push_back(s.source);
-    targets_.push_back(s.target);
+    : neurons_(network.neurons()),
+      fan_in_(1),
+      tau_s_(network.parameters().tau_s),
+      tau_adapt_s_(network.parameters().tau_adapt_s),
+      adaptation_gain_(network.parameters().adaptation_gain),
+      tonic_input_(network.parameters().tonic_input) {
+  const int n = neurons_;
+  if (n > kMaxNeurons)
+    throw std::invalid_argument("MatsuokaState: at most " + std::to_string(kMaxNeurons) + " neurons");
+  std::vector<int> fan_in(n, 0);
+  for (const Synapse& s : network.synapses()) fan_in_ = std::max(fan_in_, ++fan_in[s.target]);
+  weights_.assign(static_cast<std::size_t>(n) * fan_in_, 0.0);
+  sources_.assign(static_cast<std::size_t>(n) * fan_in_, kMaxNeurons);  // padding: the zero output
+  std::fill(fan_in.begin(), fan_in.end(), 0);
+  for (const Synapse& s : network.synapses()) {  // in order: each neuron's links keep theirs
+    const std::size_t slot = static_cast<std::size_t>(s.target) * fan_in_ + fan_in[s.target]++;
+    weights_[slot] = genome[s.group];
+    sources_[slot] = s.source;
   }
-  outputs_.assign(n, 0.0);
-  state_ = Eigen::VectorXd::Zero(2 * n);
   state_[0] = initial_kick;
-  for (Eigen::VectorXd* v : {&k1_, &k2_, &k3_, &k4_, &probe_}) v->setZero(2 * n);
-  inhibition_.setZero(n);
-  external_.setZero(n);
 }
 
-// Eqs. (1)–(3): τ ẋ_i = −x_i + x0 − Σ_j w_ij y_j − b v_i + s_i;  τ′ v̇_i = −v_i + y_i;  y = max(x, 0).
-void MatsuokaState::derivative(const Eigen::VectorXd& z, Eigen::VectorXd& dz) {
-  const int n = network_->neurons();
-  const MatsuokaParameters& p = network_->parameters();
-  Eigen::VectorXd& inhibition = inhibition_;
-  inhibition.setZero();
-  for (int i = 0; i < n; ++i) outputs_[i] = std::max(z[i], 0.0);
-  const std::size_t synapses = weights_.size();
-  for (std::size_t k = 0; k < synapses; ++k) inhibition[targets_[k]] += weights_[k] * outputs_[sources_[k]];
-  for (int i = 0; i < n; ++i) {
-    const double x = z[i], v = z[n + i];
-    dz[i] = (-x + p.tonic_input - inhibition[i] - p.adaptation_gain * v + external_[i]) / p.tau_s;
-    dz[n + i] = (-v + std::max(x, 0.0)) / p.tau_adapt_s;
-  }
+bool MatsuokaState::finite() const {
+  return std::all_of(state_.begin(), state_.begin() + 2 * neurons_, [](double v) { return std::isfinite(v); });
+}
+
+// gill_step on arrays: each loop below is one of its vector expressions, element by element.
+// N, D: the neuron count and fan-in when known at compile time, else 0 (read from the state).
+template <int N, int D>
+void MatsuokaState::advance(double h) {
+  using namespace gill;
+  const int n = N ? N : neurons_;
+  const int d = D ? D : fan_in_;
+  const int size = 2 * n;
+  const double tau = tau_s_, tau_adapt = tau_adapt_s_, gain = adaptation_gain_, tonic = tonic_input_;
+  const double* const w = weights_.data();
+  const int* const source = sources_.data();
+  // Locals, so that the compiler sees that no two of them overlap.
+  Vector z = state_, k1, k2, k3, k4, probe;
+  std::array<double, kMaxNeurons> external = external_, inhibition;
+  std::array<double, kMaxNeurons + 1> y;
+  y[kMaxNeurons] = 0.0;
+
+  // Eqs. (1)–(3): τ ẋ_i = −x_i + x0 − Σ_j w_ij y_j − b v_i + s_i;  τ′ v̇_i = −v_i + y_i;  y = max(x, 0).
+  const auto derivative = [&](const Vector& at, Vector& dz) {
+    for (int i = 0; i < n; ++i) y[i] = std::max(at[i], 0.0);
+    for (int i = 0; i < n; ++i) {
+      double sum = 0.0;
+      const int first = i * d;
+#pragma GCC unroll 4
+      for (int k = 0; k < d; ++k) sum += w[first + k] * y[source[first + k]];
+      inhibition[i] = sum;
+    }
+    for (int i = 0; i < n; ++i) {
+      const double x = at[i], v = at[n + i];
+      dz[i] = (-x + tonic - inhibition[i] - gain * v + external[i]) / tau;
+      dz[n + i] = (-v + y[i]) / tau_adapt;  // y[i] is max(x, 0)
+    }
+  };
+  derivative(z, k1);
+  const double a21 = 0.5 * h;
+  for (int j = 0; j < size; ++j) probe[j] = z[j] + a21 * k1[j];
+  derivative(probe, k2);
+  const double a31 = kA31 * h, a32 = kA32 * h;
+  for (int j = 0; j < size; ++j) probe[j] = z[j] + a31 * k1[j] + a32 * k2[j];
+  derivative(probe, k3);
+  const double a42 = kA42 * h, a43 = kA43 * h;
+  for (int j = 0; j < size; ++j) probe[j] = z[j] + a42 * k2[j] + a43 * k3[j];
+  derivative(probe, k4);
+  for (int j = 0; j < size; ++j) z[j] += h * (kB1 * k1[j] + kB2 * k2[j] + kB3 * k3[j] + kB4 * k4[j]);
+  std::copy(z.begin(), z.begin() + size, state_.begin());
+}
+
+void MatsuokaState::step(double h_s) {
+  external_.fill(0.0);
+  if (neurons_ == kCpgNeurons && fan_in_ == 3)  // the EROS network
+    advance<kCpgNeurons, 3>(h_s);
+  else
+    advance<0, 0>(h_s);
 }
 
 void MatsuokaState::step(double h_s, const Eigen::VectorXd& external) {
-  if (external.size() == external_.size())
-    external_ = external;
+  if (external.size() != neurons_) {
+    step(h_s);
+    return;
+  }
+  std::copy(external.data(), external.data() + neurons_, external_.begin());
+  if (neurons_ == kCpgNeurons && fan_in_ == 3)
+    advance<kCpgNeurons, 3>(h_s);
   else
-    external_.setZero();
-  gill_step(state_, h_s, [this](const Eigen::VectorXd& z, Eigen::VectorXd& dz) { derivative(z, dz); }, k1_, k2_, k3_,
-            k4_, probe_);
+    advance<0, 0>(h_s);
 }
 
 }  // namespace eros::cpg

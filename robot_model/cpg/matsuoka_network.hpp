@@ -4,6 +4,7 @@
 // joints of Table 1, 62 inhibitory links in seven weight groups S1–S7.
 // The network is data (built once, shared read-only); its state belongs to an episode.
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -60,29 +61,40 @@ class MatsuokaNetwork {
 class MatsuokaState {
  public:
   /// x = v = 0 but x_E1 = 0.1, which breaks the extensor/flexor and left/right symmetry.
+  /// Throws std::invalid_argument for a network of more than kCpgNeurons neurons.
   MatsuokaState(const MatsuokaNetwork& network, const SynapseWeights& genome, double initial_kick = 0.1);
 
   /// Advances by h seconds with the Runge–Kutta–Gill method; `external` is s_i (may be empty).
   void step(double h_s, const Eigen::VectorXd& external);
-  void step(double h_s) { step(h_s, Eigen::VectorXd()); }
+  void step(double h_s);
 
   /// y_i = max(x_i, 0) (Eq. 3).
   double output(int neuron) const { return std::max(state_[neuron], 0.0); }
   /// Θ_n = y_E(n) − y_F(n) (Eq. 4), n = 1..14 for the EROS network.
   double joint_signal(int n) const { return output(extensor(n)) - output(flexor(n)); }
   double membrane(int neuron) const { return state_[neuron]; }
-  double adaptation(int neuron) const { return state_[network_->neurons() + neuron]; }
-  bool finite() const { return state_.allFinite(); }
+  double adaptation(int neuron) const { return state_[neurons_ + neuron]; }
+  bool finite() const;
 
  private:
-  void derivative(const Eigen::VectorXd& z, Eigen::VectorXd& dz);
-  const MatsuokaNetwork* network_;
-  std::vector<double> weights_;  ///< per synapse
-  std::vector<int> sources_, targets_;  ///< per synapse, copied flat for the inner loop
-  std::vector<double> outputs_;         ///< y = max(x, 0) of each neuron, per derivative
-  Eigen::VectorXd state_;        ///< [x_1..x_N, v_1..v_N]
-  Eigen::VectorXd external_;
-  Eigen::VectorXd k1_, k2_, k3_, k4_, probe_, inhibition_;
+  static constexpr int kMaxNeurons = kCpgNeurons;
+  using Vector = std::array<double, 2 * kMaxNeurons>;
+  // The step is gill_step (runge_kutta_gill.hpp) written out over plain arrays, with the
+  // same floating-point operations in the same order (the results are bit-identical); for
+  // the EROS network the sizes are compile-time constants (N neurons, D links per neuron).
+  template <int N, int D>
+  void advance(double h_s);
+
+  int neurons_;
+  int fan_in_;  ///< the most links into one neuron
+  double tau_s_, tau_adapt_s_, adaptation_gain_, tonic_input_;
+  // The links into neuron i are slots i·fan_in_ … (i+1)·fan_in_ − 1, in the network's order,
+  // padded with weight 0 from source kMaxNeurons, whose output is always 0: each padding
+  // adds +0.0 to a sum that started at +0.0 and so is never −0.0, which changes nothing.
+  std::vector<double> weights_;
+  std::vector<int> sources_;
+  Vector state_{};                                ///< [x_1..x_N, v_1..v_N]
+  std::array<double, kMaxNeurons> external_{};    ///< s_i of the current step
 };
 
 }  // namespace eros::cpg

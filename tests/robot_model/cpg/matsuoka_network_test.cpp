@@ -1,11 +1,14 @@
 #include "robot_model/cpg/matsuoka_network.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <numbers>
 
 #include <catch2/catch.hpp>
 
 #include "robot_model/cpg/cpg_analysis.hpp"
+#include "robot_model/cpg/runge_kutta_gill.hpp"
 
 using namespace eros::cpg;
 
@@ -94,4 +97,56 @@ TEST_CASE("a genome sets each synapse to its group's weight") {
   for (int i = 0; i < 20000; ++i) state.step(0.001);
   CHECK(std::abs(state.joint_signal(5)) < 1e-9);
   CHECK(std::abs(state.joint_signal(1)) > 0.01);
+}
+
+namespace {
+// Eqs. (1)–(3) as Eigen vectors and gill_step: the form MatsuokaState had before its step
+// was written out over arrays; that must give the same bits.
+struct ReferenceState {
+  const MatsuokaNetwork& network;
+  SynapseWeights genome;
+  Eigen::VectorXd z, k1, k2, k3, k4, probe;
+  ReferenceState(const MatsuokaNetwork& net, const SynapseWeights& g) : network(net), genome(g) {
+    const int n = net.neurons();
+    z = Eigen::VectorXd::Zero(2 * n);
+    z[0] = 0.1;
+    for (Eigen::VectorXd* v : {&k1, &k2, &k3, &k4, &probe}) v->setZero(2 * n);
+  }
+  void step(double h) {
+    const auto f = [this](const Eigen::VectorXd& s, Eigen::VectorXd& dz) {
+      const int n = network.neurons();
+      const MatsuokaParameters& p = network.parameters();
+      Eigen::VectorXd inhibition = Eigen::VectorXd::Zero(n);
+      for (const Synapse& syn : network.synapses())
+        inhibition[syn.target] += genome[syn.group] * std::max(s[syn.source], 0.0);
+      for (int i = 0; i < n; ++i) {
+        const double x = s[i], v = s[n + i];
+        dz[i] = (-x + p.tonic_input - inhibition[i] - p.adaptation_gain * v + 0.0) / p.tau_s;
+        dz[n + i] = (-v + std::max(x, 0.0)) / p.tau_adapt_s;
+      }
+    };
+    gill_step(z, h, f, k1, k2, k3, k4, probe);
+  }
+};
+}  // namespace
+
+TEST_CASE("the array step of MatsuokaState is bit-identical to gill_step on Eigen vectors") {
+  const MatsuokaNetwork eros_net = MatsuokaNetwork::eros({0.12, 0.30, 2.5, 1.0});
+  const MatsuokaNetwork pair(2, {{0, 0, 1}, {0, 1, 0}}, network_doc_parameters());
+  for (const MatsuokaNetwork* net : {&eros_net, &pair}) {
+    for (const SynapseWeights& genome : {kPaperBestWeights, SynapseWeights{1.0, 2.4, 1.1, 2.2, 1.3, 2.0, 1.5}}) {
+      MatsuokaState state(*net, genome);
+      ReferenceState reference(*net, genome);
+      bool same = true;
+      for (int step = 0; step < 3000 && same; ++step) {
+        state.step(0.004);
+        reference.step(0.004);
+        for (int i = 0; i < net->neurons(); ++i)
+          same = same && state.membrane(i) == reference.z[i] && state.adaptation(i) == reference.z[net->neurons() + i];
+      }
+      CHECK(same);
+    }
+  }
+  CHECK_THROWS_AS(MatsuokaState(MatsuokaNetwork(kCpgNeurons + 1, {}, network_doc_parameters()), kPaperBestWeights),
+                  std::invalid_argument);
 }
