@@ -30,8 +30,11 @@ std::vector<std::vector<double>> genomes(int n) {
 
 double in_process(EvaluationPool& pool, const std::vector<std::vector<double>>& batch,
                   const EpisodeSettings& episode) {
+  // The same work as the server's: every result it sends carries the CPG check, which it
+  // runs on the worker beside the episode (server.cpp); without it here the ratio would
+  // count that check as the server's overhead.
   std::vector<EvaluationJob> jobs;
-  for (const auto& g : batch) jobs.push_back({g, &episode});
+  for (const auto& g : batch) jobs.push_back({g, &episode, /*check_cpg=*/true});
   const auto start = std::chrono::steady_clock::now();
   pool.evaluate(jobs);
   return static_cast<double>(batch.size()) / seconds_since(start);
