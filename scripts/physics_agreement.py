@@ -44,7 +44,7 @@ def world(step_s, iterations, solver=None, tolerance=None):
 
 
 DEFAULT_REFERENCE = "0.5:400:js:1e-9"
-DEFAULT_CANDIDATES = "1:80:si,2:40:si,4:20:si,2:200:js:1e-6,3:200:js:1e-6,4:200:js:1e-6,5:200:js:1e-6"
+DEFAULT_CANDIDATES = "1:80:si,2:40:si,4:20:si,2:200:js:1e-6,3:200:js:1e-6,4:200:js:1e-6,4:50:js:1e-6,4:30:js:1e-6,5:200:js:1e-6"
 
 
 SOLVERS = {"si": "sequential_impulse", "js": "joint_space"}
@@ -59,7 +59,8 @@ def physics(spec):
     step_ms, iterations = float(parts[0]), int(parts[1])
     if len(parts) >= 3 and parts[2] == "js":
         tolerance = float(parts[3]) if len(parts) == 4 else None
-        label = f"{step_ms:g} ms joint-space" + (f", {tolerance:g} N·s" if tolerance is not None else "")
+        label = (f"{step_ms:g} ms joint-space" + (f", {tolerance:g} N·s" if tolerance is not None else "") +
+                 f", ≤ {iterations} sweeps")
         return label, world(step_ms / 1000, iterations, SOLVERS["js"], tolerance)
     return f"{step_ms:g} ms / {iterations}", world(step_ms / 1000, iterations, SOLVERS.get(parts[2]) if len(parts) == 3 else None)
 
