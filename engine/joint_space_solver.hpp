@@ -5,7 +5,9 @@
 // servos that converges slowly, so a short iteration budget leaves compliance that belongs
 // to the solver, not the servo. Here the servos are folded into the joint-space mass
 // matrix instead (M + h·(kp·h + kd) on each servo's diagonal: the PD law integrated
-// implicitly), which is factored once per step, and only the contacts are iterated, by
+// implicitly), the step's free motion (gravity, applied forces, velocity products:
+// Articulation::add_free_forces) goes into the right-hand side, the matrix is factored once
+// per step, and only the contacts are iterated, by
 // projected Gauss–Seidel on their dense Delassus matrix until the impulses stop changing.
 // A servo at its torque limit applies that limit as a fixed impulse (an active set, a few
 // passes at most). The contact law is Bullet's: a normal row with its ERP and speculative

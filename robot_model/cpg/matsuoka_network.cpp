@@ -86,11 +86,10 @@ bool MatsuokaState::finite() const {
   return std::all_of(state_.begin(), state_.begin() + 2 * neurons_, [](double v) { return std::isfinite(v); });
 }
 
-// gill_step on arrays: each loop below is one of its vector expressions, element by element.
+// One Runge–Kutta–Gill step (gill_step) of Eqs. (1)–(3) over plain arrays.
 // N, D: the neuron count and fan-in when known at compile time, else 0 (read from the state).
 template <int N, int D>
 void MatsuokaState::advance(double h) {
-  using namespace gill;
   const int n = N ? N : neurons_;
   const int d = D ? D : fan_in_;
   const int size = 2 * n;
@@ -119,26 +118,13 @@ void MatsuokaState::advance(double h) {
       dz[n + i] = (-v + y[i]) / tau_adapt;  // y[i] is max(x, 0)
     }
   };
-  derivative(z, k1);
-  const double a21 = 0.5 * h;
-  for (int j = 0; j < size; ++j) probe[j] = z[j] + a21 * k1[j];
-  derivative(probe, k2);
-  const double a31 = kA31 * h, a32 = kA32 * h;
-  for (int j = 0; j < size; ++j) probe[j] = z[j] + a31 * k1[j] + a32 * k2[j];
-  derivative(probe, k3);
-  const double a42 = kA42 * h, a43 = kA43 * h;
-  for (int j = 0; j < size; ++j) probe[j] = z[j] + a42 * k2[j] + a43 * k3[j];
-  derivative(probe, k4);
-  for (int j = 0; j < size; ++j) z[j] += h * (kB1 * k1[j] + kB2 * k2[j] + kB3 * k3[j] + kB4 * k4[j]);
+  gill_step(z, size, h, derivative, k1, k2, k3, k4, probe);
   std::copy(z.begin(), z.begin() + size, state_.begin());
 }
 
 void MatsuokaState::step(double h_s) {
   external_.fill(0.0);
-  if (neurons_ == kCpgNeurons && fan_in_ == 3)  // the EROS network
-    advance<kCpgNeurons, 3>(h_s);
-  else
-    advance<0, 0>(h_s);
+  advance(h_s);
 }
 
 void MatsuokaState::step(double h_s, const Eigen::VectorXd& external) {
@@ -147,7 +133,11 @@ void MatsuokaState::step(double h_s, const Eigen::VectorXd& external) {
     return;
   }
   std::copy(external.data(), external.data() + neurons_, external_.begin());
-  if (neurons_ == kCpgNeurons && fan_in_ == 3)
+  advance(h_s);
+}
+
+void MatsuokaState::advance(double h_s) {
+  if (neurons_ == kCpgNeurons && fan_in_ == 3)  // the EROS network: its sizes known at compile time
     advance<kCpgNeurons, 3>(h_s);
   else
     advance<0, 0>(h_s);

@@ -79,11 +79,11 @@ class MatsuokaState {
  private:
   static constexpr int kMaxNeurons = kCpgNeurons;
   using Vector = std::array<double, 2 * kMaxNeurons>;
-  // The step is gill_step (runge_kutta_gill.hpp) written out over plain arrays, with the
-  // same floating-point operations in the same order (the results are bit-identical); for
-  // the EROS network the sizes are compile-time constants (N neurons, D links per neuron).
+  // The step is gill_step (runge_kutta_gill.hpp) over plain arrays; for the EROS network
+  // the sizes are compile-time constants (N neurons, D links per neuron).
   template <int N, int D>
   void advance(double h_s);
+  void advance(double h_s);  ///< the sized one for this network
 
   int neurons_;
   int fan_in_;  ///< the most links into one neuron

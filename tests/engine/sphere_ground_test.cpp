@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 
 #include "engine/world.hpp"
+#include "tests/engine/box.hpp"
 
 using eros::engine::Heightfield;
 using eros::engine::SurfacePoint;
@@ -29,24 +30,6 @@ void set(Heightfield& h, int column, int row, double height) {
   h.heights_m[row * h.columns + column] = height;
   h.min_height_m = std::min(h.min_height_m, height);
   h.max_height_m = std::max(h.max_height_m, height);
-}
-
-// A free sphere of `radius`, 0.2 kg, as a one-body multibody.
-btMultiBody* add_ball(World& world, const btVector3& at, double radius) {
-  auto body = std::make_unique<btMultiBody>(0, 0.2, btVector3(1e-4, 1e-4, 1e-4), false, false);
-  body->setBasePos(at);
-  body->finalizeMultiDof();
-  body->setLinearDamping(0);
-  body->setAngularDamping(0);
-  auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), -1);
-  collider->setCollisionShape(world.own(std::make_unique<btSphereShape>(radius)));
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(at);
-  collider->setWorldTransform(t);
-  body->setBaseCollider(world.add_collider(std::move(collider), btBroadphaseProxy::DefaultFilter,
-                                           btBroadphaseProxy::StaticFilter));
-  return world.add_multibody(std::move(body));
 }
 
 }  // namespace
@@ -103,7 +86,9 @@ TEST_CASE("sphere-ground: a ball on the plane rests on one contact; on bumps its
     World world(settings, ground);
     // Off the flat start pad, where the bumps are full.
     const double x = 0.8, y = 0.3, radius = 0.01;
-    btMultiBody* ball = add_ball(world, btVector3(x, y, world.ground_height_m(x, y) + radius + 0.001), radius);
+    btMultiBody* ball = eros::test::add_free_body(world, std::make_unique<btSphereShape>(radius), 0.2,
+                                                  btVector3(1e-4, 1e-4, 1e-4),
+                                                  btVector3(x, y, world.ground_height_m(x, y) + radius + 0.001));
     for (int i = 0; i < 250; ++i) world.step();  // 1 s: it may roll into a hollow, then rests
     double force = 0;
     const int steps = 250;
