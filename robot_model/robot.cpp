@@ -202,6 +202,15 @@ void Robot::set_joint_targets(const std::vector<double>& targets_rad) {
     targets_[j] = std::clamp(targets_rad[j], joints[j].lower_rad, joints[j].upper_rad);
 }
 
+void Robot::set_stiffness_factors(const std::vector<double>& factors) {
+  if (!factors.empty() && factors.size() != model_.joints().size())
+    throw std::invalid_argument("stiffness factors: expected " + std::to_string(model_.joints().size()) +
+                                " values, got " + std::to_string(factors.size()));
+  for (const double f : factors)
+    if (!(std::isfinite(f) && f > 0)) throw std::invalid_argument("stiffness factors must be positive");
+  stiffness_factors_ = factors;
+}
+
 void Robot::apply_servos() {
   const auto& joints = model_.joints();
   for (std::size_t j = 0; j < joints.size(); ++j) {
@@ -211,7 +220,8 @@ void Robot::apply_servos() {
       continue;
     }
     if (servos_.mode == ServoSettings::Mode::servo) {
-      motors_[j]->set_pd_law(targets_[j], pd_gains_[j].kp_nm_per_rad, pd_gains_[j].kd_nms_per_rad);
+      const double factor = stiffness_factors_.empty() ? 1.0 : stiffness_factors_[j];
+      motors_[j]->set_pd_law(targets_[j], factor * pd_gains_[j].kp_nm_per_rad, factor * pd_gains_[j].kd_nms_per_rad);
       continue;
     }
     const double angle = body_->getJointPos(link);

@@ -81,6 +81,8 @@ class Robot {
   /// Sets joint position targets (RobotModel::joints() order), clamped to the joint limits.
   void set_joint_targets(const std::vector<double>& targets_rad);
   const std::vector<double>& joint_targets() const { return targets_; }
+  /// Servo mode: a factor per joint on its kp and kd (balance compliance); empty: all 1.
+  void set_stiffness_factors(const std::vector<double>& factors);
   /// A force (world frame, N) on the torso's centre of mass, applied at every physics step
   /// until changed (pushes in robustness experiments).
   void set_torso_external_force(const Eigen::Vector3d& force_n) { external_force_n_ = force_n; }
@@ -115,6 +117,7 @@ class Robot {
   std::vector<btMultiBodyLinkCollider*> colliders_;       ///< per model link
   std::vector<btMultiBodyLinkCollider*> foot_colliders_;  ///< per sole sensor
   std::vector<double> targets_;
+  std::vector<double> stiffness_factors_;  ///< empty: every factor 1
   Eigen::Vector3d external_force_n_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d previous_torso_velocity_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d torso_acceleration_world_ = Eigen::Vector3d::Zero();

@@ -103,7 +103,6 @@ EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
 void step_control(const EpisodeModel& model, EpisodeData& d) {
   const double tick_s = model.tick_s();
   d.time_s = static_cast<double>(d.tick) * tick_s;
-  d.cpg.step(tick_s);
   // The controller and the SLS read `seen` (with noise, if any); the metrics use `sensors`.
   if (d.noise.active()) {
     d.seen = d.sensors;
@@ -111,6 +110,10 @@ void step_control(const EpisodeModel& model, EpisodeData& d) {
   }
   const robot_model::SensorReadings& read = d.noise.active() ? d.seen : d.sensors;
   const cpg::WalkingController& controller = model.controller();
+  if (controller.cpg_inputs(d.time_s, read, model.network().neurons(), d.cpg_inputs))
+    d.cpg.step(tick_s, d.cpg_inputs);
+  else
+    d.cpg.step(tick_s);
   controller.targets(d.time_s, tick_s, d.cpg, read, d.controller, d.targets_rad);
   if (d.sls) {
     d.sls->observe(read);
@@ -118,6 +121,7 @@ void step_control(const EpisodeModel& model, EpisodeData& d) {
     for (int n = 1; n <= cpg::kCpgJoints; ++n) d.targets_rad[controller.joint_of(n)] += ramp * d.sls->correction(n);
   }
   d.robot.set_joint_targets(d.targets_rad);
+  if (!d.controller.stiffness.empty()) d.robot.set_stiffness_factors(d.controller.stiffness);
   d.push_force_n = push_force_at(model.pushes(), d.time_s);
   d.robot.set_torso_external_force(d.push_force_n);
 }

@@ -136,6 +136,7 @@ struct EpisodeData {
   robot_model::SensorReadings sensors;   ///< true readings after the last physics step
   robot_model::SensorReadings seen;      ///< what the controller read (noise added, when on)
   std::vector<double> targets_rad;       ///< joint targets (model order) before the robot's limits
+  Eigen::VectorXd cpg_inputs;            ///< the oscillators' external inputs (entrainment, when on)
   Eigen::Vector3d push_force_n = Eigen::Vector3d::Zero();
 
   // Metrics, from true readings.

@@ -13,6 +13,8 @@ std::string validate(const FitnessSettings& s) {
     return "v_target must be in [0, 10] m/s, got " + std::to_string(s.target_velocity_mps);
   if (!(std::isfinite(s.fall_penalty_scale) && s.fall_penalty_scale >= 0 && s.fall_penalty_scale <= 10))
     return "fall_penalty_scale must be in [0, 10], got " + std::to_string(s.fall_penalty_scale);
+  if (!(std::isfinite(s.min_velocity_mps) && s.min_velocity_mps >= 0 && s.min_velocity_mps <= 10))
+    return "min_velocity_mps must be in [0, 10] m/s, got " + std::to_string(s.min_velocity_mps);
   return {};
 }
 
@@ -37,7 +39,10 @@ Fitness FitnessAccumulator::finish(double forward_distance_m, bool fell, double 
   const FitnessWeights& w = settings_.weights;
   // An upright robot's tilt terms stay below (ε1 + ε2)·threshold; this penalty puts every
   // fallen robot behind every upright one that covered the same distance.
-  f.fall_penalty = fell ? settings_.fall_penalty_scale * (w.tilt_pitch + w.tilt_roll) * fallen_tilt_rad_ : 0.0;
+  const double full_penalty = settings_.fall_penalty_scale * (w.tilt_pitch + w.tilt_roll) * fallen_tilt_rad_;
+  f.fall_penalty = fell ? full_penalty : 0.0;
+  if (!fell && settings_.min_velocity_mps > 0 && mean_velocity < settings_.min_velocity_mps)
+    f.fall_penalty = full_penalty * (1 - std::max(0.0, mean_velocity) / settings_.min_velocity_mps);
   f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + w.velocity * f.velocity_shortfall +  // Eq. (10)
             w.heading_change * f.heading_change + f.fall_penalty;
   return f;

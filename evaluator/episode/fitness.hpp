@@ -25,6 +25,9 @@ struct FitnessSettings {
   /// that covered the same distance; 0 charges a fall only the rest of the planned time at the
   /// threshold tilt, so a walker that falls late after walking far can beat one that stands still.
   double fall_penalty_scale = 1.0;
+  /// Walking too slowly costs like falling: an upright walk slower than this pays the fall
+  /// penalty in proportion to the speed it lacks, (1 − v̄/v_min); 0 (the paper's f): off.
+  double min_velocity_mps = 0.0;
 };
 
 std::string validate(const FitnessSettings& settings);
@@ -36,7 +39,7 @@ struct Fitness {
   double tilt_roll = 0;           ///< σ̄_roll (rad), Eq. 8
   double velocity_shortfall = 0;  ///< v̄′ (m/s)
   double heading_change = 0;      ///< mean |yaw rate| (rad/s)
-  double fall_penalty = 0;        ///< (ε1 + ε2)·max tilt when fallen, else 0
+  double fall_penalty = 0;        ///< (ε1 + ε2)·max tilt when fallen (or, scaled, too slow), else 0
 };
 
 /// Accumulates per-tick samples over an episode of planned length T.

@@ -83,6 +83,25 @@ void fields(cpg::WalkingDesign& s, V&& visit) {
 }
 
 template <class V>
+void fields(cpg::BalanceFeedback& s, V&& visit) {
+  visit("rate_filter_s", s.rate_filter_s, "s: low-pass on the gyro of the rate pathways (0: none)");
+  visit("hip_roll_per_roll_rate", s.hip_roll_per_roll_rate, "rad per rad/s: torso roll rate into both hip rolls (0: off)");
+  visit("ankle_roll_per_roll_rate", s.ankle_roll_per_roll_rate, "rad per rad/s: torso roll rate into both ankle rolls (0: off)");
+  visit("knee_per_pitch_rate", s.knee_per_pitch_rate, "rad per rad/s: torso pitch rate into both knees (0: off)");
+  visit("ankle_pitch_per_pitch_rate", s.ankle_pitch_per_pitch_rate, "rad per rad/s: torso pitch rate into both ankle pitches (0: off)");
+  visit("ankle_roll_per_torso_roll", s.ankle_roll_per_torso_roll, "rad/rad: torso roll into both ankle rolls (0: off)");
+  visit("ankle_roll_stiffness_stance", s.ankle_roll_stiffness_stance, "factor on the ankle servo's kp and kd in roll, on a loaded foot (1: the servo's)");
+  visit("ankle_roll_stiffness_swing", s.ankle_roll_stiffness_swing, "the same on an unloaded foot (1: the servo's)");
+  visit("ankle_pitch_stiffness", s.ankle_pitch_stiffness, "factor on the ankle servo's kp and kd in pitch (1: the servo's)");
+  visit("load_filter_s", s.load_filter_s, "s: low-pass on each foot's share of the sole load (stance weight)");
+  visit("cpg_input_per_torso_roll", s.cpg_input_per_torso_roll, "input per rad: torso roll into the hip-roll oscillators, + extensor, − flexor (Eq. 1's s_i; 0: off)");
+  visit("cpg_input_per_load_balance", s.cpg_input_per_load_balance, "input per unit of (right − left)/(right + left) sole load, the same way (0: off)");
+  visit("hip_roll_per_capture_m", s.hip_roll_per_capture_m, "rad per m: lateral capture-point deviation from the walking line into the swing leg's hip roll (0: off)");
+  visit("capture_height_m", s.capture_height_m, "m: pendulum height of the capture point, ω₀ = √(g/h)");
+  visit("capture_line_filter_s", s.capture_line_filter_s, "s: low-pass of the torso's lateral position that is the walking line");
+}
+
+template <class V>
 void fields(FitnessWeights& s, V&& visit) {
   visit("epsilon_pitch", s.tilt_pitch, "ε1: weight of the mean |pitch| (Eq. 10)");
   visit("epsilon_roll", s.tilt_roll, "ε2: weight of the mean |roll| (Eq. 10)");
@@ -95,6 +114,7 @@ void fields(FitnessSettings& s, V&& visit) {
   visit.inline_fields(s.weights);
   visit("target_velocity_mps", s.target_velocity_mps, "m/s: v_target of the shortfall max(0, v_target − v̄)");
   visit("fall_penalty_scale", s.fall_penalty_scale, "scale of the fall penalty (ε1 + ε2)·max tilt (1: every fall ranks behind every upright robot as far; 0: a fall costs only the rest of the time at the threshold tilt, distance before it counts)");
+  visit("min_velocity_mps", s.min_velocity_mps, "m/s: an upright walk slower than this pays the fall penalty times (1 − v̄/this): walking in place costs like falling (0: off)");
 }
 
 template <class V>
@@ -150,6 +170,7 @@ void fields(EpisodeSettings& s, V&& visit) {
   visit.section("terrain", s.terrain);
   visit.section("servos", s.servos);
   visit.section("walking", s.walking);
+  visit.section("feedback", s.walking.feedback);
   visit.section("fitness", s.fitness);
   visit.section("fall", s.fall);
   visit.section("genes", s.genes);

@@ -19,6 +19,7 @@ std::string validate(const WalkingDesign& d) {
   if (!(std::isfinite(d.pitch_rate_filter_s) && d.pitch_rate_filter_s >= 0)) return "pitch_rate_filter_s must be >= 0";
   if (!(std::isfinite(d.swing_lift_rad) && d.swing_lift_rad >= 0 && d.swing_lift_rad <= 0.5))
     return "swing_lift_rad must be in [0, 0.5] rad";
+  if (std::string why = validate(d.feedback); !why.empty()) return "feedback: " + why;
   if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
     return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
   return {};
@@ -39,6 +40,18 @@ WalkingController::WalkingController(const robot_model::RobotModel& model, const
   right_hip_yaw_ = model.joint_index("right_hip_yaw");
   left_elbow_ = model.joint_index("left_elbow");
   right_elbow_ = model.joint_index("right_elbow");
+  balance_joints_.hip_roll = {joint_of(kHipRollL), joint_of(kHipRollR)};
+  balance_joints_.knee = {joint_of(kKneeL), joint_of(kKneeR)};
+  balance_joints_.ankle_pitch = {joint_of(kAnklePitchL), joint_of(kAnklePitchR)};
+  balance_joints_.ankle_roll = {joint_of(kAnkleRollL), joint_of(kAnkleRollR)};
+  balance_joints_.hip_roll_table1 = {kHipRollL, kHipRollR};
+}
+
+bool WalkingController::cpg_inputs(double time_s, const robot_model::SensorReadings& sensors, int neurons,
+                                   Eigen::VectorXd& inputs) const {
+  if (!design_.feedback.entrains()) return false;
+  entrainment_inputs(design_.feedback, balance_joints_, ramp(time_s), sensors, neurons, inputs);
+  return true;
 }
 
 double WalkingController::ramp(double t) const {
@@ -84,6 +97,9 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   // Straight walking (the paper has no turning): hip-z only holds the heading.
   out[left_hip_yaw_] = out[right_hip_yaw_] = d.hip_yaw_per_torso_yaw * sensors.torso_yaw_rad;
   out[left_elbow_] = out[right_elbow_] = d.elbow_rad;
+  if (d.feedback.active())  // skipped when off, so the walks without it stay bit for bit the same
+    add_balance_feedback(d.feedback, balance_joints_, a, tick_s, sensors,
+                         {swing_share(theta(kKneeL)), swing_share(theta(kKneeR))}, state.balance, out, state.stiffness);
 }
 
 std::vector<double> WalkingController::initial_posture() const {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "robot_model/cpg/balance_feedback.hpp"
 #include "robot_model/cpg/matsuoka_network.hpp"
 #include "robot_model/robot.hpp"
 #include "robot_model/robot_model.hpp"
@@ -44,6 +45,7 @@ struct WalkingDesign {
   // leg's own knee signal is negative, which is its swing; the hip and the ankle take half
   // each so the sole rises level under the hip. 0: off, the walk of the paper's design.
   double swing_lift_rad = 0;  ///< rad: extra knee flexion at full swing (knee Θ ≤ −kSwingFullTheta)
+  BalanceFeedback feedback;  ///< balance pathways (balance_feedback.hpp), all off by default
   // Start-up: the oscillating part is blended in with a cosine ramp.
   double ramp_start_s = 0.5, ramp_end_s = 2.8103;
 };
@@ -56,6 +58,8 @@ class WalkingController {
   /// What the controller remembers between ticks; owned by the episode.
   struct State {
     double pitch_rate_rad_s = 0;  ///< low-passed gyro pitch rate
+    BalanceState balance;         ///< the balance pathways' filters
+    std::vector<double> stiffness;  ///< per joint, a factor on the servo's gains; empty: all 1
   };
 
   WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design);
@@ -64,6 +68,9 @@ class WalkingController {
   /// `tick_s` is the time since the last call.
   void targets(double time_s, double tick_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors, State& state,
                std::vector<double>& out) const;
+  /// Entrainment (BalanceFeedback): fills `inputs` with the oscillators' external inputs s_i
+  /// and returns true, or returns false when the pathway is off (no inputs at all).
+  bool cpg_inputs(double time_s, const robot_model::SensorReadings& sensors, int neurons, Eigen::VectorXd& inputs) const;
   /// The posture the walk starts from (t = 0, no oscillation, no feedback).
   std::vector<double> initial_posture() const;
   /// 0 before the ramp, 1 after, a cosine in between.
@@ -77,6 +84,7 @@ class WalkingController {
   WalkingDesign design_;
   std::vector<int> joint_of_table1_;  ///< index 1..14
   int left_hip_yaw_, right_hip_yaw_, left_elbow_, right_elbow_;
+  BalanceJoints balance_joints_;
 };
 
 }  // namespace eros::cpg
