@@ -211,7 +211,34 @@ def summarise(genome, episodes):
                "flat_no_push_lateral_drift_per_distance": calm["lateral_drift_per_distance"]}
     raw = [{"seed": seed, "ground": cell[0], "impulse_ns": cell[2], "friction": cell[3], "result": result}
            for (_, seed, cell), result in episodes]
-    return dict(genome, cells=table, summary=summary, episodes=raw)
+    return dict(genome, cells=table, summary=summary, falls=fall_kinds(episodes), episodes=raw)
+
+
+FALL_KINDS = ("outward", "inward", "forward", "backward")
+
+
+def fall_kinds(episodes):
+    """How the falls happened, per ground: counts by direction, by stance foot and by first
+    sign, the median time the stance foot had carried the body alone at the fall's onset and
+    the median time from the onset to the fall."""
+    out = {}
+    for ground in GROUND_LABEL:
+        falls = [r["fall"] for (_, _, cell), r in episodes if cell[0] == ground and r.get("fell") and r.get("fall")]
+        count = lambda key, values: {v: sum(f[key] == v for f in falls) for v in values}
+        single = sorted(f["single_support_s"] for f in falls if f["single_support_s"] >= 0)
+        out[ground] = {"falls": len(falls), "direction": count("direction", FALL_KINDS),
+                       "stance": count("stance", ("left", "right", "both", "none")),
+                       "first_sign": count("first_sign", ("roll_rate", "pitch_rate", "roll", "pitch", "no_foot_down", "")),
+                       "median_single_support_s": single[len(single) // 2] if single else None,
+                       "median_onset_to_fall_s": median_of([r["fall_time_s"] - r["fall"]["onset_s"]
+                                                            for (_, _, cell), r in episodes
+                                                            if cell[0] == ground and r.get("fell") and r.get("fall")])}
+    return out
+
+
+def median_of(values):
+    values = sorted(values)
+    return values[len(values) // 2] if values else None
 
 
 def percent(x):
@@ -232,6 +259,25 @@ def markdown(report):
         lines.append(f"| {g['name']} | {g['seconds']:g} | " + " | ".join(
             f"{f}/{n}" for f, n in (s["falls_all"], s["falls_flat_push_le_0.4"], s["falls_rough_push_le_0.4"]))
             + f" | {s['flat_no_push_speed_mps']:.3f} | {percent(s['flat_no_push_lateral_drift_per_distance'])} |")
+    lines += ["\n## How they fell\n",
+              "Every fall classified by the episode (docs/controller.md, \"How walkers fall\"): sideways over the "
+              "stance foot's outer edge (outward), sideways toward the swing side (inward), forward or backward; the "
+              "foot that carried the body from the onset (the last moment the tilt toward the fall was within "
+              "0.1 rad) to the fall; the first warning sign from 0.5 s before the onset.\n",
+              "| genome | ground | falls | outward | inward | forward | backward | stance L/R/both/none | "
+              "first sign: roll rate/pitch rate/roll/pitch/no foot down | single support at the onset, median (s) | "
+              "onset→fall, median (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for g in report["genomes"]:
+        for ground, k in g["falls"].items():
+            if not k["falls"]:
+                continue
+            d, st, fs = k["direction"], k["stance"], k["first_sign"]
+            med = lambda v: "n/a" if v is None else f"{v:.2f}"
+            lines.append(f"| {g['name']} | {GROUND_LABEL[ground]} | {k['falls']} | " +
+                         " | ".join(str(d[x]) for x in FALL_KINDS) +
+                         f" | {st['left']}/{st['right']}/{st['both']}/{st['none']} | "
+                         f"{fs['roll_rate']}/{fs['pitch_rate']}/{fs['roll']}/{fs['pitch']}/{fs['no_foot_down']} | "
+                         f"{med(k['median_single_support_s'])} | {med(k['median_onset_to_fall_s'])} |")
     for g in report["genomes"]:
         lines += [f"\n## {g['name']}\n", f"genome {', '.join(f'{v:g}' for v in g['genome'])}; "
                   f"{g['seconds']:g} s episodes\n",

@@ -10,6 +10,7 @@ add_executable(eros_tests
   robot_model/cpg/runge_kutta_gill_test.cpp
   robot_model/cpg/matsuoka_network_test.cpp
   robot_model/cpg/sensor_feedback_test.cpp
+  robot_model/cpg/balance_feedback_test.cpp
   rnn/elman_test.cpp
   ga/ssga_test.cpp
   ga/cmaes_test.cpp
@@ -20,6 +21,8 @@ add_executable(eros_tests
   evaluator/episode/episode_test.cpp
   evaluator/episode/terrain_episode_test.cpp
   evaluator/episode/swing_lift_test.cpp
+  evaluator/episode/balance_feedback_test.cpp
+  evaluator/episode/fall_analysis_test.cpp
   evaluator/episode/stability_learning_test.cpp
   evaluator/episode/disturbance_test.cpp
   evaluator/episode/settings_json_test.cpp

@@ -96,7 +96,8 @@ EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
       start_position_m(sensors.torso_position_m),
       start_height_m(start_position_m.z() - world.ground_height_m(start_position_m.x(), start_position_m.y())),
       previous_yaw_rad(sensors.torso_yaw_rad),
-      fitness(model.settings().fitness, model.settings().seconds, model.settings().fall.max_tilt_rad) {
+      fitness(model.settings().fitness, model.settings().seconds, model.settings().fall.max_tilt_rad),
+      fall_recorder(model.tick_s()) {
   if (model.settings().sls.enabled) sls.emplace(model.settings().sls, model.tick_s());
 }
 
@@ -149,12 +150,14 @@ void step_physics(const EpisodeModel& model, EpisodeData& d) {
   sums.rms_pitch_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.y(), 2);
   sums.rms_roll_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.x(), 2);
   ++d.measured_ticks;
+  d.fall_recorder.record(d.sim_seconds, s);
   // Heights above the ground under the torso: on a slope or bumps the absolute z says nothing.
   const double torso_height_m =
       s.torso_position_m.z() - d.world.ground_height_m(s.torso_position_m.x(), s.torso_position_m.y());
   if (has_fallen(settings.fall, torso_height_m, d.start_height_m, s.torso_pitch_rad, s.torso_roll_rad)) {
     d.fell = true;
     d.fall_time_s = d.sim_seconds;
+    d.fall = d.fall_recorder.analyse();
   }
 }
 
@@ -164,6 +167,7 @@ EpisodeResult result_of(const EpisodeModel& model, const EpisodeData& d) {
   result.genome = d.genome;
   result.fell = d.fell;
   result.fall_time_s = d.fall_time_s;
+  result.fall = d.fall;
   result.valid = d.valid;
   result.reason = d.reason;
   result.sim_seconds = d.sim_seconds;

@@ -22,6 +22,7 @@
 #include "evaluator/episode/default_physics.hpp"
 #include "evaluator/episode/disturbance.hpp"
 #include "evaluator/episode/fall.hpp"
+#include "evaluator/episode/fall_analysis.hpp"
 #include "evaluator/episode/fitness.hpp"
 #include "evaluator/episode/problem.hpp"
 #include "evaluator/episode/stability_learning.hpp"
@@ -69,6 +70,7 @@ struct EpisodeResult {
   double lateral_drift_m = 0;    ///< sideways (y) displacement
   bool fell = false;
   std::optional<double> fall_time_s;
+  std::optional<FallAnalysis> fall;  ///< how it fell, when it fell
   bool valid = true;
   std::string reason;            ///< why not valid
   double sim_seconds = 0;
@@ -149,6 +151,8 @@ struct EpisodeData {
   double sim_seconds = 0;
   bool fell = false;
   std::optional<double> fall_time_s;
+  FallRecorder fall_recorder;            ///< the last seconds of true readings, for the fall's analysis
+  std::optional<FallAnalysis> fall;
   bool valid = true;
   std::string reason;                    ///< why not valid
 };

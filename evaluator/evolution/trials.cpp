@@ -182,7 +182,10 @@ EpisodeResult aggregate(const std::vector<EpisodeResult>& trials, TrialSettings:
     out.oscillation.rms_roll_rate_rad_s += r.oscillation.rms_roll_rate_rad_s / n;
     if (r.fell) {
       out.fell = true;
-      if (r.fall_time_s && (!out.fall_time_s || *r.fall_time_s < *out.fall_time_s)) out.fall_time_s = r.fall_time_s;
+      if (r.fall_time_s && (!out.fall_time_s || *r.fall_time_s < *out.fall_time_s)) {
+        out.fall_time_s = r.fall_time_s;
+        out.fall = r.fall;  // the earliest fall's analysis
+      }
     }
   }
   out.sls = trials[chosen.front()].sls;

@@ -120,6 +120,12 @@ std::string encode_outcome(std::uint64_t id, const EvaluationOutcome& o) {
   for (double v : {e.mean_velocity_mps, e.distance_m, e.lateral_drift_m}) w.put(v);
   w.put<std::uint8_t>(e.fell);
   put_optional(w, e.fall_time_s);
+  w.put<std::uint8_t>(e.fall.has_value());
+  if (e.fall) {
+    for (const std::string* text : {&e.fall->direction, &e.fall->side, &e.fall->stance, &e.fall->first_sign})
+      w.put_string(*text);
+    for (double v : {e.fall->onset_s, e.fall->single_support_s, e.fall->first_sign_s}) w.put(v);
+  }
   w.put<std::uint8_t>(e.valid);
   w.put_string(e.reason);
   w.put(e.sim_seconds);
@@ -156,6 +162,12 @@ EvaluationOutcome decode_outcome(const std::string& bytes, std::uint64_t& id) {
   for (double* v : {&e.mean_velocity_mps, &e.distance_m, &e.lateral_drift_m}) *v = r.get<double>();
   e.fell = r.get<std::uint8_t>() != 0;
   e.fall_time_s = get_optional(r);
+  if (r.get<std::uint8_t>() != 0) {
+    FallAnalysis fall;
+    for (std::string* text : {&fall.direction, &fall.side, &fall.stance, &fall.first_sign}) *text = r.get_string();
+    for (double* v : {&fall.onset_s, &fall.single_support_s, &fall.first_sign_s}) *v = r.get<double>();
+    e.fall = fall;
+  }
   e.valid = r.get<std::uint8_t>() != 0;
   e.reason = r.get_string();
   e.sim_seconds = r.get<double>();

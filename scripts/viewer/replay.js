@@ -17,7 +17,8 @@
 
    The viewer object is also the test hook (window.erosReplay on the replay page): ready
    (true once the first frame of a walk is drawn), frames, frame, playing, errors,
-   seek(i) (shows frame i, rendered before it returns), play(), pause(). */
+   seek(i) (shows frame i, rendered before it returns), seekFall() (the frame where a fall
+   begins, from the result's fall.onset_s), play(), pause(). */
 (function (global) {
   'use strict';
 
@@ -208,6 +209,10 @@
         o.value = String(s);
         if (s === this.speed) o.selected = true;
       }
+      // Jumps to the moment the fall begins (the result's fall.onset_s), shown for a walk that fell.
+      this.fallButton = el('button', 'er-fall', bar, 'fall');
+      this.fallButton.type = 'button';
+      this.fallButton.hidden = true;
       const follow = el('label', 'er-follow', bar);
       this.followBox = el('input', null, follow);
       this.followBox.type = 'checkbox';
@@ -216,6 +221,7 @@
       follow.title = 'the camera follows the torso';
 
       this.playButton.addEventListener('click', () => { this.toggle(); this.playButton.blur(); });
+      this.fallButton.addEventListener('click', () => { this.pause(); this.seekFall(); this.fallButton.blur(); });
       this.slider.addEventListener('input', () => { this.pause(); this.seek(Number(this.slider.value)); });
       this.speedSelect.addEventListener('change', () => { this.setSpeed(Number(this.speedSelect.value)); this.speedSelect.blur(); });
       this.followBox.addEventListener('change', () => { this.setFollow(this.followBox.checked); this.followBox.blur(); });
@@ -308,6 +314,13 @@
         this.titleBox.textContent = this.options.title || data.title || '';
         this._cells.fitness.textContent = this._fitnessText(data.result);
         this._cells.fitness.title = this._fitnessTitle(data.result);
+        const fall = this._fallOnset(data.result);
+        this.fallButton.hidden = fall === null;
+        if (fall !== null) {
+          const how = data.result.fall;
+          this.fallButton.title = 'jump to where the fall begins, ' + fmt(fall, 2) + ' s: ' + how.direction +
+            (how.side ? ' to the ' + how.side : '') + ', stance ' + how.stance + ', first sign ' + how.first_sign;
+        }
 
         // The camera: the same offset from the torso as before (or the default 3/4 view).
         const p = f.poses[0];
@@ -646,6 +659,17 @@
         this._error(e && e.message || e);
       }
       return this.frame;
+    }
+
+    /** Shows the moment the fall begins; returns the frame, or the current one when the walk did not fall. */
+    seekFall() {
+      const t = this.data ? this._fallOnset(this.data.result) : null;
+      return t === null ? this.frame : this.seekTime(t);
+    }
+
+    _fallOnset(result) {
+      if (!result || !result.fell || !result.fall || typeof result.fall.onset_s !== 'number') return null;
+      return result.fall.onset_s;
     }
 
     seekTime(seconds) {

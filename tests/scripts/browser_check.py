@@ -411,6 +411,35 @@ def check_replay(browser, eros, tmp, shots, blank):
     return frames
 
 
+def check_replay_fall(browser, eros, tmp):
+    """A walk that falls (the paper's gait on ±1 cm bumps): the replay's fall button is shown
+    and jumps to the onset the result gives."""
+    site = os.path.join(tmp, "fall_site")
+    os.makedirs(site)
+    trace = os.path.join(tmp, "fall.trace")
+    settings = json.dumps({"terrain": {"roughness_m": 0.01, "seed": 90001}})
+    run([eros, "eval", "--seconds", "6", "--settings", settings, "--trace", trace], "eros eval --trace (a fall)")
+    result = json.loads(open(trace, encoding="utf-8").read().strip().splitlines()[-1])
+    check(result.get("fell") is True and result.get("fall"), "the rough-ground walk for the fall check did not fall")
+    onset = result["fall"]["onset_s"]
+    run([sys.executable, os.path.join(SCRIPTS, "replay.py"), trace, "--out", os.path.join(site, "fall.html")],
+        "replay.py (a fall)")
+    server = StaticServer(site)
+    try:
+        browser.go(f"http://127.0.0.1:{server.port}/fall.html")
+        wait_for(lambda: browser.js("return window.erosReplay && window.erosReplay.ready === true;"), 30,
+                 "the fall replay's erosReplay.ready")
+        hidden = browser.js("return document.querySelector('.er-fall').hidden;")
+        check(hidden is False, "the replay of a fall shows no fall button")
+        browser.js("document.querySelector('.er-fall').click();")
+        shown_s = browser.js("return window.erosReplay.data.frames.t[window.erosReplay.frame];")
+        say(f"replay: the fall button showed t = {shown_s:.3f} s, the fall's onset is {onset:.3f} s")
+        check(abs(shown_s - onset) <= 0.021, f"the fall button showed t = {shown_s} s, not the onset {onset} s")
+        check(browser.js("return window.erosReplay.playing;") is False, "the fall button left the replay playing")
+    finally:
+        server.close()
+
+
 def generation_lines(path):
     """Each line of the events file, with the generation its `generation` event closes for
     run 0 (None for every other line)."""
@@ -568,6 +597,7 @@ def main():
         browser.go("data:text/html,<html><body></body></html>")
         blank = picture_stats(image(browser.screenshot()))
         frames = check_replay(browser, eros, tmp, shots, blank)
+        check_replay_fall(browser, eros, tmp)
         first, last = check_dashboard(browser, processes, eros, tmp, shots)
         browser.logs()
         levels, ignored = {}, {}
