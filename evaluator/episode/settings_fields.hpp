@@ -65,6 +65,7 @@ void fields(cpg::WalkingDesign& s, V&& visit) {
   visit("knee_posture_rad", s.knee_posture_rad, "rad: knee posture");
   visit("knee_gain", s.knee_gain, "rad per unit Θ: knee");
   visit("hip_roll_gain", s.hip_roll_gain, "rad per unit Θ: hip roll (lateral sway)");
+  visit("hip_roll_posture_rad", s.hip_roll_posture_rad, "rad: legs spread, left hip roll +, right −, the ankle rolls taking it back (0: feet under the hips)");
   visit("ankle_roll_gain", s.ankle_roll_gain, "rad per unit Θ: ankle roll (opposite to the hip: sole level)");
   visit("ankle_pitch_cpg_gain", s.ankle_pitch_cpg_gain, "rad per unit Θ: CPG part of the ankle pitch");
   visit("ankle_pitch_cpg_offset", s.ankle_pitch_cpg_offset, "rad: offset of that CPG part");

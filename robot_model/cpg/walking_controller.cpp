@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 namespace eros::cpg {
 namespace {
@@ -17,6 +18,8 @@ constexpr int kShoulderRollR = 11, kShoulderPitchR = 12, kShoulderPitchL = 13, k
 std::string validate(const WalkingDesign& d) {
   if (std::string why = validate(d.oscillator); !why.empty()) return why;
   if (!(std::isfinite(d.pitch_rate_filter_s) && d.pitch_rate_filter_s >= 0)) return "pitch_rate_filter_s must be >= 0";
+  if (!(std::isfinite(d.hip_roll_posture_rad) && std::abs(d.hip_roll_posture_rad) <= 0.3))
+    return "hip_roll_posture_rad must be in [-0.3, 0.3] rad";
   if (!(std::isfinite(d.swing_lift_rad) && d.swing_lift_rad >= 0 && d.swing_lift_rad <= 0.5))
     return "swing_lift_rad must be in [0, 0.5] rad";
   if (std::string why = validate(d.feedback); !why.empty()) return "feedback: " + why;
@@ -91,6 +94,12 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   }
   for (const int n : {kHipRollR, kHipRollL}) out[joint_of(n)] = d.hip_roll_gain * theta(n) + roll_feedback;
   for (const int n : {kAnkleRollR, kAnkleRollL}) out[joint_of(n)] = d.ankle_roll_gain * theta(n);
+  if (d.hip_roll_posture_rad != 0) {  // skipped at 0, so the default walk stays bit for bit the same
+    for (const auto& [hip, ankle, outward] : {std::tuple{kHipRollL, kAnkleRollL, 1.0}, std::tuple{kHipRollR, kAnkleRollR, -1.0}}) {
+      out[joint_of(hip)] += outward * d.hip_roll_posture_rad;
+      out[joint_of(ankle)] -= outward * d.hip_roll_posture_rad;
+    }
+  }
   for (const int n : {kShoulderPitchR, kShoulderPitchL}) out[joint_of(n)] = d.shoulder_pitch_gain * theta(n);
   out[joint_of(kShoulderRollR)] = -d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollR);
   out[joint_of(kShoulderRollL)] = d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollL);

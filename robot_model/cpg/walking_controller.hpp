@@ -30,6 +30,9 @@ struct WalkingDesign {
   double hip_pitch_posture_rad = 0.5373, hip_pitch_gain = -0.3556;   ///< sign −1 walks forward
   double knee_posture_rad = -1.0097, knee_gain = 0.1644;
   double hip_roll_gain = 0.1124;                                 ///< lateral sway
+  /// Legs spread (a wider stance): left hip roll +, right −, the ankle rolls taking it back so
+  /// the soles stay level. 0: the paper's posture, feet under the hips.
+  double hip_roll_posture_rad = 0;
   double ankle_roll_gain = -0.1179;                              ///< Θ of the hip roll, opposite sign: sole stays level
   double ankle_pitch_cpg_gain = -0.0638, ankle_pitch_cpg_offset = 0.097;  ///< small CPG part on top of foot-flat
   double shoulder_pitch_gain = 0.1464;
