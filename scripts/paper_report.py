@@ -307,13 +307,13 @@ def report(args):
     w("- **The paper's genome is not our optimum** (claim 4): the seven weights only mean what the "
       "paper's network makes of them; ours is a checked reading (docs/paper.md part two), and the "
       "evolutions under it push S2, S7 to the range's minimum and S3–S5 to its maximum.")
-    w("- **The SLS** (claims 5–8): what helps is the Eq. 11 feedback of tilt and angular velocity "
-      "into the joints, learned or not: its gains frozen at their start do about as well as learning "
-      "them. The learning rule (Eqs. 14–18) is the gradient of the network's own output error with the "
-      "sensor reading in its place; it would lower a sensor's oscillation only if raising a gain q_k "
-      "lowered sensor k, but through Eq. 11 a gain acts on joints, not on its own sensor "
-      "(docs/sls.md, docs/paper.md §6). Under the strongest pushes the feedback of the raw, noisy "
-      "sensors makes falls more likely.")
+    w("- **The SLS** (claims 5–8): what steadies the walk is the Eq. 11 feedback of tilt and angular "
+      "velocity into the joints, at the strength chosen for the converged physics on development seeds "
+      "(docs/sls.md, \"Its strength\"; twice that strength, chosen on the earlier physics, raised the roll). "
+      "Its gains frozen at their start steady it as much; the learning adds distance, not steadiness. The "
+      "learning rule (Eqs. 14–18) is the gradient of the network's own output error with the sensor reading "
+      "in its place; it would lower a sensor's oscillation only if raising a gain q_k lowered sensor k, but "
+      "through Eq. 11 a gain acts on joints, not on its own sensor (docs/sls.md, docs/paper.md §6).")
     w("- **ODE vs Bullet**: the paper simulated in ODE; our physics is Bullet with the servos' PD law "
       "and the contacts solved to convergence, checked against a 0.5 ms reference (docs/physics.md).")
     w("")

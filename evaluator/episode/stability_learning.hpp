@@ -29,12 +29,14 @@ struct StabilitySettings {
   /// First-order low-pass on the gyro before it enters (s; 0: the raw gyro, as in the paper).
   double rate_filter_s = 0;
   // Eq. (11) gains: joint correction (rad) per unit normalised channel at q = 1. The sign
-  // turns Table 1's α into this body's joint directions (chosen in the simulator, docs/sls.md).
-  double pitch_tilt_gain_rad = -0.05;  ///< St_1
-  double roll_tilt_gain_rad = 0.05;    ///< St_2
-  double pitch_rate_gain_rad = -0.03;  ///< Sa_1
-  double roll_rate_gain_rad = 0.03;    ///< Sa_2
-  double sole_gain_rad = 0.02;         ///< Sp_1..Sp_8
+  // turns Table 1's α into this body's joint directions (chosen in the simulator); the
+  // strength, half of what the earlier physics wanted, chosen on development seeds under the
+  // converged physics (docs/sls.md).
+  double pitch_tilt_gain_rad = -0.025;  ///< St_1
+  double roll_tilt_gain_rad = 0.025;    ///< St_2
+  double pitch_rate_gain_rad = -0.015;  ///< Sa_1
+  double roll_rate_gain_rad = 0.015;    ///< Sa_2
+  double sole_gain_rad = 0.01;          ///< Sp_1..Sp_8
   /// The waiting time: q acts for this long before the sensors are read to learn from them.
   double learning_period_s = 0.02;
   double eta_w = 0.01, eta_v = 0.02, eta_u = 0.02;  ///< the paper's rates (Eqs. 16–18)

@@ -132,9 +132,9 @@ TEST_CASE("Bad SLS settings are refused with the field named") {
 }
 
 TEST_CASE("eval with the SLS on: the default genome walks with the learned gains in the real world") {
-  // Under the physics the SLS settings were chosen with (results/physics/legacy_2ms10.json:
-  // Bullet's solver at 2 ms / 10 iterations, velocity servos, the walk tuned there). Under
-  // the converged default physics the same SLS does not reduce the roll: docs/sls.md.
+  // Under the earlier physics and the SLS strength chosen there (results/physics/legacy_2ms10.json:
+  // Bullet's solver at 2 ms / 10 iterations, velocity servos, the walk tuned there, the SLS
+  // gains twice today's). The converged default physics has its own test below.
   eros::evaluator::EpisodeSettings settings;
   std::ifstream legacy(EROS_SOURCE_DIR "/results/physics/legacy_2ms10.json");
   REQUIRE(legacy);
@@ -158,6 +158,30 @@ TEST_CASE("eval with the SLS on: the default genome walks with the learned gains
   const auto off = eros::evaluator::run_episode(eros::test::eros_model(), eros::evaluator::WalkingProblem::default_genome(), settings);
   CHECK_FALSE(off.sls.has_value());
   CHECK(r.oscillation.rms_roll_rad < 0.9 * off.oscillation.rms_roll_rad);
+}
+
+TEST_CASE("under the default physics the SLS steadies pushed, noisy walks: less roll, no more falls", "[slow]") {
+  double roll_on = 0, roll_off = 0;
+  int falls_on = 0, falls_off = 0;
+  for (const int seed : {1, 2, 3}) {
+    eros::evaluator::EpisodeSettings settings;
+    settings.disturbance.seed = seed;
+    settings.disturbance.push_count = 3;
+    settings.disturbance.push_force_n = 2.0;
+    settings.disturbance.tilt_noise_rad = 0.005;
+    settings.disturbance.rate_noise_rad_s = 0.05;
+    settings.disturbance.sole_noise_n = 0.3;
+    const auto off = eros::evaluator::run_episode(eros::test::eros_model(), eros::evaluator::WalkingProblem::default_genome(), settings);
+    settings.sls.enabled = true;
+    const auto on = eros::evaluator::run_episode(eros::test::eros_model(), eros::evaluator::WalkingProblem::default_genome(), settings);
+    roll_off += off.oscillation.rms_roll_rad / 3;
+    roll_on += on.oscillation.rms_roll_rad / 3;
+    falls_off += off.fell;
+    falls_on += on.fell;
+  }
+  INFO("mean RMS roll " << roll_off << " rad without the SLS, " << roll_on << " with it");
+  CHECK(roll_on < 0.9 * roll_off);
+  CHECK(falls_on <= falls_off);
 }
 
 TEST_CASE("SLS gyro low-pass: off passes the gyro exactly, on smooths a step with the set time constant") {
