@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A small search for a robust walker: CMA-ES over a genome and the balance pathways' gains.
 
 Starts from a genome file ({name, genome, episode}, as scripts/battery.py reads) and searches

@@ -4,10 +4,10 @@
 
 EROS_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # What building and running need (with libjs-three for the 3D replay and the dashboard,
-# python3-pil for animate.py's GIFs).
+# python3-pil for animate.py's GIFs, python3-cmaes for balance_search.py).
 EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-dev nlohmann-json3-dev
                catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib openmpi-bin libopenmpi-dev
-               slurm-wlm munge libjs-three python3-pil)
+               slurm-wlm munge libjs-three python3-pil python3-cmaes)
 # What the tests need on top: headless Chromium and its driver for browser_check, ffmpeg
 # for animate.py's MP4s.
 EROS_TEST_PACKAGES=(chromium chromium-driver ffmpeg)

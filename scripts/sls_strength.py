@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Choose the SLS's feedback strength on development seeds (docs/sls.md, "Its strength").
 
 Every candidate scales the Eq. (11) gains (or the normalisation scales) of the SLS and walks

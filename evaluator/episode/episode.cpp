@@ -34,6 +34,7 @@ std::string validate(const EpisodeSettings& s) {
     return "the joint_space solver needs servos.mode \"servo\" (its servos are PD laws in the mass matrix); with "
            "another servo mode choose the sequential_impulse solver (--solver, or world.solver)";
   if (std::string why = cpg::validate(s.walking); !why.empty()) return why;
+  if (std::string why = cpg::validate(s.feedback); !why.empty()) return "feedback: " + why;
   if (std::string why = validate(s.fitness); !why.empty()) return why;
   if (std::string why = validate(s.fall); !why.empty()) return why;
   if (std::string why = validate(s.genes); !why.empty()) return why;
@@ -60,7 +61,7 @@ EpisodeModel::EpisodeModel(const robot_model::RobotModel& robot, const EpisodeSe
       problem_(settings_.genes),
       extra_gene_values_(evaluator::extra_gene_values(settings_)),
       network_(cpg::MatsuokaNetwork::eros(settings_.walking.oscillator)),
-      controller_(robot, settings_.walking),
+      controller_(robot, settings_.walking, settings_.feedback),
       pushes_(push_schedule(settings_.disturbance, settings_.seconds)),
       terrain_(engine::make_terrain(settings_.terrain)),
       tick_s_(settings_.world.time_step_s * settings_.physics_steps_per_control_tick),

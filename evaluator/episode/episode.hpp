@@ -38,6 +38,7 @@ struct EpisodeSettings {
   engine::TerrainSettings terrain;    ///< the ground (flat by default; engine/terrain.hpp)
   robot_model::ServoSettings servos;
   cpg::WalkingDesign walking;
+  cpg::BalanceFeedback feedback;      ///< balance pathways around the walk (off by default)
   FitnessSettings fitness;
   FallCriteria fall;
   GeneRange genes;                    ///< the walking problem's range (problem.hpp)

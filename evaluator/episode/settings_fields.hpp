@@ -171,7 +171,7 @@ void fields(EpisodeSettings& s, V&& visit) {
   visit.section("terrain", s.terrain);
   visit.section("servos", s.servos);
   visit.section("walking", s.walking);
-  visit.section("feedback", s.walking.feedback);
+  visit.section("feedback", s.feedback);
   visit.section("fitness", s.fitness);
   visit.section("fall", s.fall);
   visit.section("genes", s.genes);

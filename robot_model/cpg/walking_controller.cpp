@@ -22,7 +22,6 @@ std::string validate(const WalkingDesign& d) {
     return "hip_roll_posture_rad must be in [-0.3, 0.3] rad";
   if (!(std::isfinite(d.swing_lift_rad) && d.swing_lift_rad >= 0 && d.swing_lift_rad <= 0.5))
     return "swing_lift_rad must be in [0, 0.5] rad";
-  if (std::string why = validate(d.feedback); !why.empty()) return "feedback: " + why;
   if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
     return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
   return {};
@@ -30,9 +29,11 @@ std::string validate(const WalkingDesign& d) {
 
 double swing_share(double knee_theta) { return std::clamp(-knee_theta / kSwingFullTheta, 0.0, 1.0); }
 
-WalkingController::WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design)
-    : model_(model), design_(design), joint_of_table1_(kCpgJoints + 1, -1) {
+WalkingController::WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design,
+                                     const BalanceFeedback& feedback)
+    : model_(model), design_(design), feedback_(feedback), joint_of_table1_(kCpgJoints + 1, -1) {
   if (const std::string why = validate(design); !why.empty()) throw std::invalid_argument("walking design: " + why);
+  if (const std::string why = validate(feedback); !why.empty()) throw std::invalid_argument("feedback: " + why);
   const auto& joints = model.joints();
   for (std::size_t j = 0; j < joints.size(); ++j)
     if (joints[j].table1_index) joint_of_table1_.at(*joints[j].table1_index) = static_cast<int>(j);
@@ -52,8 +53,8 @@ WalkingController::WalkingController(const robot_model::RobotModel& model, const
 
 bool WalkingController::cpg_inputs(double time_s, const robot_model::SensorReadings& sensors, int neurons,
                                    Eigen::VectorXd& inputs) const {
-  if (!design_.feedback.entrains()) return false;
-  entrainment_inputs(design_.feedback, balance_joints_, ramp(time_s), sensors, neurons, inputs);
+  if (!feedback_.entrains()) return false;
+  entrainment_inputs(feedback_, balance_joints_, ramp(time_s), sensors, neurons, inputs);
   return true;
 }
 
@@ -106,8 +107,8 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   // Straight walking (the paper has no turning): hip-z only holds the heading.
   out[left_hip_yaw_] = out[right_hip_yaw_] = d.hip_yaw_per_torso_yaw * sensors.torso_yaw_rad;
   out[left_elbow_] = out[right_elbow_] = d.elbow_rad;
-  if (d.feedback.active())  // skipped when off, so the walks without it stay bit for bit the same
-    add_balance_feedback(d.feedback, balance_joints_, a, tick_s, sensors,
+  if (feedback_.active())  // skipped when off, so the walks without it stay bit for bit the same
+    add_balance_feedback(feedback_, balance_joints_, a, tick_s, sensors,
                          {swing_share(theta(kKneeL)), swing_share(theta(kKneeR))}, state.balance, out, state.stiffness);
 }
 

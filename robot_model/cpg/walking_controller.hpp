@@ -48,7 +48,6 @@ struct WalkingDesign {
   // leg's own knee signal is negative, which is its swing; the hip and the ankle take half
   // each so the sole rises level under the hip. 0: off, the walk of the paper's design.
   double swing_lift_rad = 0;  ///< rad: extra knee flexion at full swing (knee Θ ≤ −kSwingFullTheta)
-  BalanceFeedback feedback;  ///< balance pathways (balance_feedback.hpp), all off by default
   // Start-up: the oscillating part is blended in with a cosine ramp.
   double ramp_start_s = 0.5, ramp_end_s = 2.8103;
 };
@@ -65,7 +64,8 @@ class WalkingController {
     std::vector<double> stiffness;  ///< per joint, a factor on the servo's gains; empty: all 1
   };
 
-  WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design);
+  /// `feedback`: the balance pathways around the walk (all off by default).
+  WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design, const BalanceFeedback& feedback = {});
 
   /// Joint targets (rad, model joint order) at time t from the CPG and the sensors;
   /// `tick_s` is the time since the last call.
@@ -79,12 +79,14 @@ class WalkingController {
   /// 0 before the ramp, 1 after, a cosine in between.
   double ramp(double time_s) const;
   const WalkingDesign& design() const { return design_; }
+  const BalanceFeedback& feedback() const { return feedback_; }
   /// Model joint index of Table 1 joint n (1..14).
   int joint_of(int table1_index) const { return joint_of_table1_[table1_index]; }
 
  private:
   const robot_model::RobotModel& model_;
   WalkingDesign design_;
+  BalanceFeedback feedback_;
   std::vector<int> joint_of_table1_;  ///< index 1..14
   int left_hip_yaw_, right_hip_yaw_, left_elbow_, right_elbow_;
   BalanceJoints balance_joints_;

@@ -15,7 +15,7 @@ namespace {
 
 evaluator::EpisodeResult walk(const cpg::BalanceFeedback& feedback, const evaluator::TraceSink& trace = {}) {
   evaluator::EpisodeSettings settings;
-  settings.walking.feedback = feedback;
+  settings.feedback = feedback;
   return evaluator::run_episode(evaluator::EpisodeModel(test::eros_model(), settings),
                                 evaluator::WalkingProblem::default_genome(), trace);
 }
@@ -75,7 +75,7 @@ TEST_CASE("a soft stance ankle in roll gives way to the bumps under the foot: th
   const int left_ankle_roll = model.joint_index("left_ankle_roll");
   auto stance_error = [&](const cpg::BalanceFeedback& f) {
     evaluator::EpisodeSettings settings;
-    settings.walking.feedback = f;
+    settings.feedback = f;
     settings.terrain.roughness_m = 0.006;
     settings.terrain.seed = 3;
     double sum = 0;
