@@ -165,7 +165,7 @@ def main():
         done = subprocess.run([a.eros, "eval", "--genome", ",".join(repr(g) for g in genome),
                                "--settings", json.dumps(settings)], capture_output=True, text=True)
         if done.returncode != 0:
-            fail(f"eros eval refused a candidate: {done.stderr.strip()}")
+            raise RuntimeError(f"eros eval refused a candidate: {done.stderr.strip()}")
         return json.loads(done.stdout)
 
     os.makedirs(a.out, exist_ok=True)
@@ -177,7 +177,10 @@ def main():
             trial_settings = conditions(generation, a.trials, roughness)
             units = [optimiser.ask() for _ in range(optimiser.population_size)]
             jobs = [(candidate(u)[0], merge(candidate(u)[1], c)) for u in units for c in trial_settings]
-            results = list(pool.map(evaluate, jobs))
+            try:
+                results = list(pool.map(evaluate, jobs))
+            except RuntimeError as e:
+                fail(str(e))
             k = len(trial_settings)
             scored = [score(results[i * k:(i + 1) * k], a.min_speed) for i in range(len(units))]
             optimiser.tell([(u, s[0]) for u, s in zip(units, scored)])

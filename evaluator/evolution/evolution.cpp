@@ -369,7 +369,11 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
     for (std::size_t k = 0; k < genomes[r].size(); ++k) {
       const long long index = run.evaluations() + static_cast<long long>(k);
       Slot slot{r, k, index, ga::derive_seed(run.seed(), static_cast<std::uint64_t>(index)), 0, {}};
-      if (!single) slot.trials = make_trials(settings_.episode, settings_.trials, slot.seed);
+      if (!single) {
+        const int generation = run.initialised() ? run.generation() + 1 : 0;
+        slot.trials = make_trials(settings_.episode, settings_.trials,
+                                  trial_base_seed(settings_.trials, run.seed(), slot.seed, generation), generation);
+      }
       slots.push_back(std::move(slot));
     }
   }

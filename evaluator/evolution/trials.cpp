@@ -56,6 +56,8 @@ std::string validate(const TrialSettings& s) {
   if (std::string why = range_problem("roughness_m", s.roughness_m, 0, 0.2); !why.empty()) return why;
   if (std::string why = range_problem("ground_friction", s.ground_friction, 0, 10); !why.empty()) return why;
   if (std::string why = range_problem("push_force_n", s.push_force_n, 0, 1000); !why.empty()) return why;
+  if (s.curriculum_generations < 0 || s.curriculum_generations > 1000000)
+    return "trials.curriculum_generations must be in [0, 1000000], got " + std::to_string(s.curriculum_generations);
   return {};
 }
 
@@ -80,7 +82,9 @@ nlohmann::json to_json(const TrialSettings& s) {
           {"ground_friction", range_json(s.ground_friction)},
           {"push_force_n", range_json(s.push_force_n)},
           {"disturbance_seed", s.disturbance_seed},
-          {"sls_seed", s.sls_seed}};
+          {"sls_seed", s.sls_seed},
+          {"per_generation", s.per_generation},
+          {"curriculum_generations", s.curriculum_generations}};
 }
 
 TrialSettings apply_trials(TrialSettings s, const nlohmann::json& json) {
@@ -109,6 +113,12 @@ TrialSettings apply_trials(TrialSettings s, const nlohmann::json& json) {
       s.disturbance_seed = flag_from(key, v);
     } else if (key == "sls_seed") {
       s.sls_seed = flag_from(key, v);
+    } else if (key == "per_generation") {
+      s.per_generation = flag_from(key, v);
+    } else if (key == "curriculum_generations") {
+      if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000)
+        throw std::invalid_argument("trials.curriculum_generations must be an integer in [0, 1000000], got " + v.dump());
+      s.curriculum_generations = static_cast<int>(v.get<long long>());
     } else {
       throw std::invalid_argument("unknown field 'trials." + key + "'");
     }
@@ -117,11 +127,24 @@ TrialSettings apply_trials(TrialSettings s, const nlohmann::json& json) {
   return s;
 }
 
-std::vector<Trial> make_trials(const EpisodeSettings& base, const TrialSettings& s, std::uint64_t individual_seed) {
+std::uint64_t trial_base_seed(const TrialSettings& s, std::uint64_t run_seed, std::uint64_t individual_seed,
+                              int generation) {
+  if (!s.per_generation) return individual_seed;
+  // A stream apart from the individuals' (run seed, index) ones.
+  const std::uint64_t generations_stream = ga::derive_seed(run_seed, ~std::uint64_t{0});
+  return ga::derive_seed(generations_stream, static_cast<std::uint64_t>(generation));
+}
+
+std::vector<Trial> make_trials(const EpisodeSettings& base, const TrialSettings& s, std::uint64_t trial_base_seed,
+                               int generation) {
+  // The curriculum's share of each range's width open in this generation.
+  const double opened = s.curriculum_generations > 0
+                            ? std::min(1.0, static_cast<double>(generation + 1) / s.curriculum_generations)
+                            : 1.0;
   std::vector<Trial> trials;
   for (int t = 0; t < s.count; ++t) {
     Trial trial;
-    trial.seed = ga::derive_seed(individual_seed, static_cast<std::uint64_t>(t));
+    trial.seed = ga::derive_seed(trial_base_seed, static_cast<std::uint64_t>(t));
     trial.episode = base;
     ga::Random rng(trial.seed);
     // Every draw is made, in this order, whether or not it is used.
@@ -132,15 +155,17 @@ std::vector<Trial> make_trials(const EpisodeSettings& base, const TrialSettings&
     const int disturbance_seed = draw_seed(rng);
     const int sls_seed = draw_seed(rng);
     auto within = [](const DrawRange& r, double u) { return r.min + (r.max - r.min) * u; };
+    auto within_curriculum = [&](const DrawRange& r, double u) { return r.min + (r.max - r.min) * opened * u; };
     if (s.terrain_seed) trial.conditions["terrain.seed"] = trial.episode.terrain.seed = terrain_seed;
     if (s.roughness_m)
-      trial.conditions["terrain.roughness_m"] = trial.episode.terrain.roughness_m = within(*s.roughness_m, roughness);
+      trial.conditions["terrain.roughness_m"] = trial.episode.terrain.roughness_m =
+          within_curriculum(*s.roughness_m, roughness);
     if (s.ground_friction)
       trial.conditions["world.ground_friction"] = trial.episode.world.ground_friction =
           within(*s.ground_friction, friction);
     if (s.push_force_n)
       trial.conditions["disturbance.push_force_n"] = trial.episode.disturbance.push_force_n =
-          within(*s.push_force_n, push);
+          within_curriculum(*s.push_force_n, push);
     if (s.disturbance_seed) trial.conditions["disturbance.seed"] = trial.episode.disturbance.seed = disturbance_seed;
     if (s.sls_seed) trial.conditions["sls.seed"] = trial.episode.sls.seed = sls_seed;
     trials.push_back(std::move(trial));

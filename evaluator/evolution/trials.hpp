@@ -31,6 +31,12 @@ struct TrialSettings {
   std::optional<DrawRange> push_force_n;  ///< disturbance.push_force_n
   bool disturbance_seed = false;          ///< a new disturbance.seed (push times, directions, noise)
   bool sls_seed = false;                  ///< a new sls.seed (the SLS network's initial weights)
+  /// Trials common to a generation, new every generation: drawn from (run seed, generation)
+  /// instead of the individual's seed, so every genome of a generation meets the same conditions.
+  bool per_generation = false;
+  /// Curriculum: over the first this many generations the drawn roughness and push force
+  /// ranges open from their min to their max, (g + 1)/this of the way in generation g (0: off).
+  int curriculum_generations = 0;
 };
 
 std::string to_string(TrialSettings::Aggregate aggregate);
@@ -52,11 +58,16 @@ struct Trial {
   nlohmann::json conditions = nlohmann::json::object();
 };
 
-/// The K trials of the individual whose seed is `individual_seed` (trial t's seed:
-/// ga::derive_seed(individual_seed, t)). Each trial draws every condition in a fixed order
-/// and applies the ones the settings enable, so enabling one leaves the others' draws alone.
+/// The K trials of the individual whose seed is `trial_base_seed` (trial t's seed:
+/// ga::derive_seed(trial_base_seed, t)), in generation `generation` (for the curriculum). Each
+/// trial draws every condition in a fixed order and applies the ones the settings enable, so
+/// enabling one leaves the others' draws alone.
 std::vector<Trial> make_trials(const EpisodeSettings& base, const TrialSettings& settings,
-                               std::uint64_t individual_seed);
+                               std::uint64_t trial_base_seed, int generation = 0);
+/// The seed the trials of an evaluation derive from: the individual's, or with per_generation
+/// one for the whole generation of the run.
+std::uint64_t trial_base_seed(const TrialSettings& settings, std::uint64_t run_seed, std::uint64_t individual_seed,
+                              int generation);
 
 /// The evaluation's result from its trials': the field-by-field mean over the selected
 /// trials (all for mean; the worst for worst; the worst ⌈K/4⌉ for worst_quarter, ranked by

@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include <catch2/catch.hpp>
 
@@ -174,4 +176,77 @@ TEST_CASE("trials: every trial's settings survive the JSON a worker rank receive
                     Catch::Contains("'terrain.seed' is out of range"));
   CHECK_THROWS_WITH(evaluator::apply_overrides(s, nlohmann::json::parse(R"({"terrain": {"seed": -2147483649}})")),
                     Catch::Contains("out of range"));
+}
+
+TEST_CASE("trials per generation: every genome of a generation meets the same conditions, new ones each generation") {
+  TrialSettings t = varied(2);
+  t.per_generation = true;
+  CHECK(evaluator::trial_base_seed(t, 5, 100, 3) == evaluator::trial_base_seed(t, 5, 200, 3));
+  CHECK(evaluator::trial_base_seed(t, 5, 100, 3) != evaluator::trial_base_seed(t, 5, 100, 4));
+  CHECK(evaluator::trial_base_seed(t, 5, 100, 3) != evaluator::trial_base_seed(t, 6, 100, 3));
+  t.per_generation = false;
+  CHECK(evaluator::trial_base_seed(t, 5, 100, 3) == 100u);  // the individual's own, as before
+
+  const eros::test::TempDir dir("eros_trials_generation");
+  auto settings = small_on_trials();
+  settings.trials.per_generation = true;
+  const std::string path = dir.file("g.jsonl");
+  evaluator::EvaluationPool pool(eros::test::eros_model(), 2);
+  evaluator::Evolution evolution(eros::test::eros_model(), pool, settings, path);
+  REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+  std::map<int, std::set<std::string>> conditions;  // generation -> the distinct trial lists seen
+  for (const auto& e : read_events(path))
+    if (e["event"] == "evaluation") {
+      nlohmann::json list = nlohmann::json::array();
+      for (const auto& trial : e["trials"]) list.push_back(trial["conditions"]);
+      conditions[e["generation"].get<int>()].insert(list.dump());
+    }
+  REQUIRE(conditions.size() == 4);  // the first batch and three generations
+  for (const auto& [generation, lists] : conditions) {
+    INFO("generation " << generation);
+    CHECK(lists.size() == 1);
+  }
+  CHECK(*conditions[0].begin() != *conditions[1].begin());
+  const std::string broken = dir.file("broken.jsonl");
+  eros::test::run_interrupted_then_resumed(settings, broken, 2);
+  CHECK(read_events(broken) == read_events(path));
+}
+
+TEST_CASE("trials curriculum: the roughness and push ranges open over the first generations") {
+  TrialSettings t;
+  t.count = 64;
+  t.roughness_m = evaluator::DrawRange{0.0, 0.012};
+  t.push_force_n = evaluator::DrawRange{1.0, 4.0};
+  t.curriculum_generations = 4;
+  const evaluator::EpisodeSettings base;
+  auto largest = [&](int generation) {
+    double rough = 0, push = 0;
+    for (const auto& trial : evaluator::make_trials(base, t, 42, generation)) {
+      rough = std::max(rough, trial.episode.terrain.roughness_m);
+      push = std::max(push, trial.episode.disturbance.push_force_n);
+      CHECK(trial.episode.disturbance.push_force_n >= 1.0);
+    }
+    return std::pair{rough, push};
+  };
+  const auto [rough0, push0] = largest(0);  // a quarter open
+  const auto [rough3, push3] = largest(3);  // all open
+  const auto [rough9, push9] = largest(9);
+  CHECK(rough0 <= 0.003);
+  CHECK(push0 <= 1.75);
+  CHECK(rough3 > 0.009);
+  CHECK(push3 > 3.5);
+  CHECK(rough9 == rough3);  // the same draws once open
+  CHECK(push9 == push3);
+  t.curriculum_generations = -1;
+  CHECK(evaluator::validate(t).find("curriculum_generations") != std::string::npos);
+  CHECK_THROWS_WITH(evaluator::apply_trials({}, nlohmann::json::parse(R"({"curriculum_generations": 2.5})")),
+                    Catch::Contains("curriculum_generations"));
+  const TrialSettings back = evaluator::apply_trials({}, evaluator::to_json([] {
+    TrialSettings s;
+    s.per_generation = true;
+    s.curriculum_generations = 7;
+    return s;
+  }()));
+  CHECK(back.per_generation);
+  CHECK(back.curriculum_generations == 7);
 }
