@@ -131,6 +131,16 @@ std::vector<std::vector<double>> Cmaes::initial_genomes() {
   return sample();
 }
 
+std::vector<std::vector<double>> Cmaes::initial_genomes_from(const std::vector<double>& start) {
+  if (start.size() != static_cast<std::size_t>(mean_.size())) throw std::invalid_argument("cmaes: a start genome of the wrong size");
+  for (Eigen::Index i = 0; i < mean_.size(); ++i) {
+    random_.uniform();  // the draw initial_genomes() makes, so the stream stays aligned
+    const auto k = static_cast<std::size_t>(i);
+    mean_[i] = std::clamp((start[k] - bounds_.lower[k]) / (bounds_.upper[k] - bounds_.lower[k]), 0.0, 1.0);
+  }
+  return sample();
+}
+
 void Cmaes::update(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) {
   if (genomes.size() != fitness.size() || static_cast<int>(genomes.size()) != lambda_)
     throw std::invalid_argument("cmaes: expected λ = " + std::to_string(lambda_) + " genomes with one fitness each");

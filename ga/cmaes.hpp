@@ -47,6 +47,7 @@ class Cmaes final : public Optimiser {
 
   /// The first batch: λ samples around a random mean (uniform in the bounds).
   std::vector<std::vector<double>> initial_genomes() override;
+  std::vector<std::vector<double>> initial_genomes_from(const std::vector<double>& start) override;
   void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) override;
   std::vector<std::vector<double>> make_offspring() override;
   int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) override;

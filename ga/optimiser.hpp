@@ -52,6 +52,10 @@ class Optimiser {
   virtual double mean_fitness() const = 0;
 
   virtual std::vector<std::vector<double>> initial_genomes() = 0;
+  /// The first batch around a genome within the bounds (a hand-designed start): the SSGA's
+  /// population holds it and the rest at random, CMA-ES centres its first distribution on it.
+  /// The random stream is drawn as for initial_genomes(), so only the start differs.
+  virtual std::vector<std::vector<double>> initial_genomes_from(const std::vector<double>& start) = 0;
   virtual void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) = 0;
   virtual std::vector<std::vector<double>> make_offspring() = 0;
   /// Takes the offspring's fitness; counts one generation. Returns how many improved the

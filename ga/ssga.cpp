@@ -78,6 +78,13 @@ std::vector<std::vector<double>> SteadyStateGa::initial_genomes() {
   return genomes;
 }
 
+std::vector<std::vector<double>> SteadyStateGa::initial_genomes_from(const std::vector<double>& start) {
+  if (start.size() != bounds_.dimension()) throw std::invalid_argument("ssga: a start genome of the wrong size");
+  std::vector<std::vector<double>> genomes = initial_genomes();
+  genomes.front() = start;
+  return genomes;
+}
+
 void SteadyStateGa::set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) {
   if (genomes.size() != fitness.size() || static_cast<int>(genomes.size()) != settings_.population)
     throw std::invalid_argument("set_initial: expected one fitness per initial genome");

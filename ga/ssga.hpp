@@ -54,6 +54,7 @@ class SteadyStateGa final : public Optimiser {
 
   /// The random initial population, uniform within the bounds.
   std::vector<std::vector<double>> initial_genomes() override;
+  std::vector<std::vector<double>> initial_genomes_from(const std::vector<double>& start) override;
   void set_initial(const std::vector<std::vector<double>>& genomes, const std::vector<double>& fitness) override;
 
   /// λ offspring from the run's own stream.

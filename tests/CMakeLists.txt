@@ -30,6 +30,7 @@ add_executable(eros_tests
   evaluator/pool/pool_test.cpp
   evaluator/evolution/evolution_test.cpp
   evaluator/evolution/trials_test.cpp
+  evaluator/evolution/start_genome_test.cpp
   evaluator/evolution/extra_genes_test.cpp
   evaluator/evolution/cmaes_evolution_test.cpp
   evaluator/evolution/checkpoint_test.cpp

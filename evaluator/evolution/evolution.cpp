@@ -1,6 +1,8 @@
 #include "evaluator/evolution/evolution.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -69,6 +71,19 @@ std::string validate(const EvolutionSettings& s) {
   for (const std::string& drawn : drawn_settings(s.trials))
     for (const ExtraGene& gene : s.episode.genes.extra)
       if (gene.path == drawn) return "gene '" + drawn + "' is also drawn by the trials: choose one";
+  if (!s.start_genome.empty()) {
+    const std::size_t genes = 7 + s.episode.genes.extra.size();
+    if (s.start_genome.size() != genes)
+      return "start_genome has " + std::to_string(s.start_genome.size()) + " genes, the genome " + std::to_string(genes) +
+             " (S1..S7 and the extra genes)";
+    for (std::size_t i = 0; i < genes; ++i) {
+      const double lo = i < 7 ? s.episode.genes.min : s.episode.genes.extra[i - 7].min;
+      const double hi = i < 7 ? s.episode.genes.max : s.episode.genes.extra[i - 7].max;
+      if (!(std::isfinite(s.start_genome[i]) && s.start_genome[i] >= lo && s.start_genome[i] <= hi))
+        return "start_genome gene " + std::to_string(i + 1) + " must be in [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]";
+    }
+  }
   return {};
 }
 
@@ -77,6 +92,7 @@ nlohmann::json to_json(const EvolutionSettings& s) {
   cmaes.erase("generations");  // the run length is ga.generations
   nlohmann::json out = {{"seed", std::to_string(s.seed)}, {"runs", s.runs},           {"ga", ga::to_json(s.ga)},
                         {"episode", to_json(s.episode)},    {"trials", to_json(s.trials)}};
+  if (!s.start_genome.empty()) out["start_genome"] = s.start_genome;  // absent: as before it existed
   if (s.algorithm != Algorithm::ssga) {  // the SSGA's settings stay as they were before CMA-ES
     out["algorithm"] = to_string(s.algorithm);
     out["cmaes"] = cmaes;
@@ -127,6 +143,11 @@ EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& con
       apply_overrides(base.episode, value);
     } else if (key == "trials") {
       base.trials = apply_trials(base.trials, value);
+    } else if (key == "start_genome") {
+      if (!value.is_array() || value.empty() ||
+          !std::all_of(value.begin(), value.end(), [](const nlohmann::json& v) { return v.is_number(); }))
+        throw std::invalid_argument("config field 'start_genome' must be an array of numbers, got " + value.dump());
+      base.start_genome = value.get<std::vector<double>>();
     } else {
       throw std::invalid_argument("unknown config field '" + key + "'");
     }
@@ -505,7 +526,9 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
     if (!runs_[r]->initialised()) pending.push_back(r);
   if (!pending.empty()) {
     std::vector<std::vector<std::vector<double>>> genomes;
-    for (int r : pending) genomes.push_back(runs_[r]->initial_genomes());
+    for (int r : pending)
+      genomes.push_back(settings_.start_genome.empty() ? runs_[r]->initial_genomes()
+                                                       : runs_[r]->initial_genomes_from(settings_.start_genome));
     std::vector<std::vector<double>> fitness;
     evaluate_and_record(pending, genomes, fitness);
     for (std::size_t i = 0; i < pending.size(); ++i) {

@@ -37,6 +37,9 @@ struct EvolutionSettings {
   std::uint64_t seed = 1;      ///< run r uses seed + r
   int runs = 1;
   TrialSettings trials;        ///< episodes per evaluation and what they draw (trials.hpp); 1, none: the paper's
+  /// A genome the first batch starts from (S1..S7 and the extra genes, within their ranges);
+  /// empty: a random first batch, the paper's.
+  std::vector<double> start_genome;
 };
 
 std::string validate(const EvolutionSettings& settings);

@@ -1,0 +1,92 @@
+// An evolution that starts from a given genome (start_genome): the SSGA's first population
+// holds it, CMA-ES centres its first samples on it; a resumed run is the unbroken one.
+
+#include <cmath>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+
+#include "evaluator/episode/settings_json.hpp"
+#include "evaluator/evolution/evolution.hpp"
+#include "tests/evaluator/evolution/evolution_support.hpp"
+#include "tests/test_support.hpp"
+
+using namespace eros;
+
+namespace {
+
+std::vector<nlohmann::json> evaluations(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<nlohmann::json> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    nlohmann::json e = evaluator::without_timing(nlohmann::json::parse(line));
+    if (e["event"] == "evaluation") out.push_back(e);
+  }
+  return out;
+}
+
+evaluator::EvolutionSettings small(evaluator::Algorithm algorithm) {
+  evaluator::EvolutionSettings s;
+  s.algorithm = algorithm;
+  s.ga.population = 4;
+  s.ga.offspring = 2;
+  s.ga.generations = 2;
+  s.cmaes.population = 6;
+  s.cmaes.sigma0 = 0.05;
+  s.episode.seconds = 0.4;
+  s.seed = 3;
+  s.start_genome = {1.546, 1.23, 1.901, 1.676, 2.158, 1.39, 1.12};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("start genome: the SSGA's first population holds it, the rest as without it") {
+  const test::TempDir dir("eros_start_genome");
+  const auto with = small(evaluator::Algorithm::ssga);
+  auto without = with;
+  without.start_genome.clear();
+  for (const auto& [settings, name] : {std::pair{with, "with"}, std::pair{without, "without"}}) {
+    evaluator::EvaluationPool pool(test::eros_model(), 2);
+    evaluator::Evolution evolution(test::eros_model(), pool, settings, dir.file(std::string(name) + ".jsonl"));
+    REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+  }
+  const auto a = evaluations(dir.file("with.jsonl")), b = evaluations(dir.file("without.jsonl"));
+  REQUIRE(a.size() >= 4);
+  CHECK(a[0]["genome"].get<std::vector<double>>() == with.start_genome);
+  CHECK(b[0]["genome"] != a[0]["genome"]);
+  for (int i = 1; i < 4; ++i) CHECK(a[i]["genome"] == b[i]["genome"]);  // the same random draws
+  const std::string broken = dir.file("broken.jsonl");
+  test::run_interrupted_then_resumed(with, broken, 1);
+  CHECK(evaluations(broken) == a);
+}
+
+TEST_CASE("start genome: CMA-ES samples its first batch around it") {
+  const test::TempDir dir("eros_start_genome_cmaes");
+  const auto settings = small(evaluator::Algorithm::cmaes);
+  evaluator::EvaluationPool pool(test::eros_model(), 2);
+  evaluator::Evolution evolution(test::eros_model(), pool, settings, dir.file("c.jsonl"));
+  REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+  const auto events = evaluations(dir.file("c.jsonl"));
+  REQUIRE(events.size() >= 6);
+  for (int k = 0; k < 6; ++k) {
+    const auto genome = events[static_cast<std::size_t>(k)]["genome"].get<std::vector<double>>();
+    for (std::size_t i = 0; i < genome.size(); ++i)  // σ0 = 0.05 of the 1.5-wide range: within 5 σ
+      CHECK(std::abs(genome[i] - settings.start_genome[i]) < 5 * 0.05 * 1.5);
+  }
+}
+
+TEST_CASE("start genome: a wrong size or a gene out of its range is refused, naming it") {
+  auto s = small(evaluator::Algorithm::ssga);
+  s.start_genome.pop_back();
+  CHECK(evaluator::validate(s).find("start_genome has 6 genes") != std::string::npos);
+  s = small(evaluator::Algorithm::ssga);
+  s.start_genome[2] = 3.0;
+  CHECK(evaluator::validate(s).find("start_genome gene 3") != std::string::npos);
+  CHECK_THROWS_WITH(evaluator::apply_config({}, nlohmann::json::parse(R"({"start_genome": [1, "x"]})")),
+                    Catch::Contains("start_genome"));
+  const auto back = evaluator::apply_config({}, evaluator::to_json(small(evaluator::Algorithm::cmaes)));
+  CHECK(back.start_genome == small(evaluator::Algorithm::cmaes).start_genome);
+  CHECK_FALSE(evaluator::to_json(evaluator::EvolutionSettings{}).contains("start_genome"));  // as before it existed
+}
