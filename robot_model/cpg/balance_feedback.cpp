@@ -12,6 +12,12 @@ constexpr double kMinLoad_n = 1.0;  // below this the feet carry nothing: no sta
 
 bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
+// The sole load of each foot (Sp_1..4 left, Sp_5..8 right), N.
+std::array<double, 2> foot_loads_n(const robot_model::SensorReadings& sensors) {
+  const auto& sole = sensors.sole_force_n;
+  return {std::max(0.0, sole[0] + sole[1] + sole[2] + sole[3]), std::max(0.0, sole[4] + sole[5] + sole[6] + sole[7])};
+}
+
 // First-order low-pass; a time constant of 0 passes the input through.
 double low_pass(double previous, double input, double filter_s, double tick_s) {
   const double alpha = filter_s > 0 ? tick_s / (filter_s + tick_s) : 1.0;
@@ -52,13 +58,11 @@ void add_balance_feedback(const BalanceFeedback& f, const BalanceJoints& joints,
   const Eigen::Vector3d& gyro = sensors.torso_angular_velocity_rad_s;
   state.roll_rate_rad_s = low_pass(state.roll_rate_rad_s, gyro.x(), f.rate_filter_s, tick_s);
   state.pitch_rate_rad_s = low_pass(state.pitch_rate_rad_s, gyro.y(), f.rate_filter_s, tick_s);
-  // Each foot's share of the sole load (Sp_1..4 left, Sp_5..8 right): 1 carries it all.
-  const auto& sole = sensors.sole_force_n;
-  const double left_n = std::max(0.0, sole[0] + sole[1] + sole[2] + sole[3]);
-  const double right_n = std::max(0.0, sole[4] + sole[5] + sole[6] + sole[7]);
-  const double total_n = left_n + right_n;
+  // Each foot's share of the sole load: 1 carries it all.
+  const std::array<double, 2> load_n = foot_loads_n(sensors);
+  const double total_n = load_n[0] + load_n[1];
   for (int side = 0; side < 2; ++side) {
-    const double share = total_n > kMinLoad_n ? (side == 0 ? left_n : right_n) / total_n : 1.0;
+    const double share = total_n > kMinLoad_n ? load_n[static_cast<std::size_t>(side)] / total_n : 1.0;
     state.stance_weight[side] = low_pass(state.stance_weight[side], share, f.load_filter_s, tick_s);
   }
   // The capture point's lateral deviation from the walking line, in the heading frame.
@@ -97,9 +101,7 @@ void add_balance_feedback(const BalanceFeedback& f, const BalanceJoints& joints,
 void entrainment_inputs(const BalanceFeedback& f, const BalanceJoints& joints, double ramp,
                         const robot_model::SensorReadings& sensors, int neurons, Eigen::VectorXd& inputs) {
   inputs.setZero(neurons);
-  const auto& sole = sensors.sole_force_n;
-  const double left_n = std::max(0.0, sole[0] + sole[1] + sole[2] + sole[3]);
-  const double right_n = std::max(0.0, sole[4] + sole[5] + sole[6] + sole[7]);
+  const auto [left_n, right_n] = foot_loads_n(sensors);
   const double balance = left_n + right_n > kMinLoad_n ? (right_n - left_n) / (left_n + right_n) : 0.0;
   const double drive = ramp * (f.cpg_input_per_torso_roll * sensors.torso_roll_rad + f.cpg_input_per_load_balance * balance);
   // Into each hip roll's pair with opposite signs: the sensed sway speeds up one half of the

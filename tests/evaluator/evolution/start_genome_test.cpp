@@ -2,7 +2,6 @@
 // holds it, CMA-ES centres its first samples on it; a resumed run is the unbroken one.
 
 #include <cmath>
-#include <fstream>
 
 #include <catch2/catch.hpp>
 
@@ -16,13 +15,9 @@ using namespace eros;
 namespace {
 
 std::vector<nlohmann::json> evaluations(const std::string& path) {
-  std::ifstream in(path);
   std::vector<nlohmann::json> out;
-  std::string line;
-  while (std::getline(in, line)) {
-    nlohmann::json e = evaluator::without_timing(nlohmann::json::parse(line));
-    if (e["event"] == "evaluation") out.push_back(e);
-  }
+  for (nlohmann::json& e : test::read_events_without_timing(path))
+    if (e["event"] == "evaluation") out.push_back(std::move(e));
   return out;
 }
 
