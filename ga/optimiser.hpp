@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,14 @@ class Optimiser {
   /// Takes the offspring's fitness; counts one generation. Returns how many improved the
   /// population (SSGA: replaced an individual; CMA-ES: beat the best so far).
   virtual int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) = 0;
+
+  /// The individuals that carry over to the next generation with the fitness they were given
+  /// (the SSGA's population; none for CMA-ES), and their fitness replaced, in that order, by
+  /// a new evaluation (robust evolution: conditions that change every generation).
+  virtual std::vector<Individual> survivors() const { return {}; }
+  virtual void reassess(const std::vector<double>& fitness) {
+    if (!fitness.empty()) throw std::invalid_argument("reassess: this optimiser keeps no survivors");
+  }
 
   virtual nlohmann::json to_json() const = 0;
   virtual std::unique_ptr<Optimiser> clone() const = 0;

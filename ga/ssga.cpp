@@ -139,6 +139,11 @@ int SteadyStateGa::insert(const std::vector<std::vector<double>>& offspring, con
   return replaced;
 }
 
+void SteadyStateGa::reassess(const std::vector<double>& fitness) {
+  if (fitness.size() != population_.size()) throw std::invalid_argument("reassess: one fitness per individual");
+  for (std::size_t i = 0; i < fitness.size(); ++i) population_[i].fitness = fitness[i];
+}
+
 nlohmann::json SteadyStateGa::to_json() const {
   nlohmann::json population = nlohmann::json::array();
   for (const Individual& i : population_) population.push_back(ga::to_json(i));

@@ -62,6 +62,9 @@ class SteadyStateGa final : public Optimiser {
   /// Inserts them in offspring order; counts one generation. Returns how many replaced.
   int insert(const std::vector<std::vector<double>>& offspring, const std::vector<double>& fitness) override;
 
+  std::vector<Individual> survivors() const override { return population_; }
+  void reassess(const std::vector<double>& fitness) override;
+
   /// The whole state (settings, bounds, population, generation, stream), for checkpoints.
   nlohmann::json to_json() const override;
   static SteadyStateGa from_json(const nlohmann::json& state);

@@ -455,6 +455,47 @@ void Evolution::evaluate_and_record(const std::vector<int>& run_ids,
   }
 }
 
+void Evolution::reevaluate_survivors(const std::vector<int>& run_ids) {
+  struct Entry {
+    int run_id;
+    ga::Individual who;
+    std::vector<Trial> trials;
+    std::size_t first_job = 0;
+  };
+  std::vector<Entry> entries;
+  for (const int r : run_ids) {
+    const ga::Optimiser& run = *runs_[r];
+    const int generation = run.generation() + 1;  // the generation its offspring are about to meet
+    const std::uint64_t base = trial_base_seed(settings_.trials, run.seed(), 0, generation);
+    for (const ga::Individual& who : run.survivors())
+      entries.push_back({r, who, make_trials(settings_.episode, settings_.trials, base, generation)});
+  }
+  std::vector<EvaluationJob> jobs;  // pointing at the trials' settings once `entries` no longer moves
+  for (Entry& e : entries) {
+    e.first_job = jobs.size();
+    for (const Trial& trial : e.trials) jobs.push_back({e.who.genome, &trial.episode});
+  }
+  if (jobs.empty()) return;
+  const std::vector<EvaluationOutcome> outcomes = pool_.evaluate(jobs);
+  evaluations_this_process_ += static_cast<long long>(jobs.size());
+  std::map<int, std::vector<double>> fitness;
+  for (const Entry& e : entries) {
+    std::vector<EpisodeResult> results;
+    for (std::size_t t = 0; t < e.trials.size(); ++t) results.push_back(outcomes[e.first_job + t].result);
+    const EpisodeResult result = aggregate(results, settings_.trials.aggregate);
+    fitness[e.run_id].push_back(result.fitness.total);
+    nlohmann::json event = {{"event", "reevaluation"},
+                            {"run_id", e.run_id},
+                            {"generation", runs_[e.run_id]->generation() + 1},
+                            {"id", e.who.id}};
+    event.update(result_fields(result));
+    event["aggregate"] = to_string(settings_.trials.aggregate);
+    details_[e.run_id][e.who.id] = {{"fitness", event["fitness"]}, {"distance_m", result.distance_m}, {"fell", result.fell}};
+    events_.write(event);
+  }
+  for (auto& [run_id, values] : fitness) runs_[run_id]->reassess(values);
+}
+
 void Evolution::write_generation(int run_id, int replaced) {
   const ga::Optimiser& run = *runs_[run_id];
   // Keep details only for the individuals the optimiser holds.
@@ -548,6 +589,7 @@ EvolutionStatus Evolution::run(const std::atomic<bool>* stop,
       for (int r : active) write_done(r, EvolutionStatus::interrupted);
       return EvolutionStatus::interrupted;
     }
+    if (settings_.trials.reevaluate_survivors) reevaluate_survivors(active);
     std::vector<std::vector<std::vector<double>>> offspring;
     for (int r : active) offspring.push_back(runs_[r]->make_offspring());
     std::vector<std::vector<double>> fitness;

@@ -104,6 +104,9 @@ class Evolution {
                                            const std::string& events_path);
   void evaluate_and_record(const std::vector<int>& run_ids, const std::vector<std::vector<std::vector<double>>>& genomes,
                            std::vector<std::vector<double>>& fitness);
+  /// Evaluates the runs' survivors again under the coming generation's trials and gives the
+  /// optimisers their new fitness (trials.reevaluate_survivors).
+  void reevaluate_survivors(const std::vector<int>& run_ids);
   void write_generation(int run_id, int replaced);
   void write_done(int run_id, EvolutionStatus status);
   void save_checkpoint();

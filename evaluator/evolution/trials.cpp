@@ -56,6 +56,8 @@ std::string validate(const TrialSettings& s) {
   if (std::string why = range_problem("roughness_m", s.roughness_m, 0, 0.2); !why.empty()) return why;
   if (std::string why = range_problem("ground_friction", s.ground_friction, 0, 10); !why.empty()) return why;
   if (std::string why = range_problem("push_force_n", s.push_force_n, 0, 1000); !why.empty()) return why;
+  if (s.reevaluate_survivors && !s.per_generation)
+    return "trials.reevaluate_survivors needs trials.per_generation (the survivors meet the generation's trials)";
   if (s.curriculum_generations < 0 || s.curriculum_generations > 1000000)
     return "trials.curriculum_generations must be in [0, 1000000], got " + std::to_string(s.curriculum_generations);
   return {};
@@ -84,7 +86,8 @@ nlohmann::json to_json(const TrialSettings& s) {
           {"disturbance_seed", s.disturbance_seed},
           {"sls_seed", s.sls_seed},
           {"per_generation", s.per_generation},
-          {"curriculum_generations", s.curriculum_generations}};
+          {"curriculum_generations", s.curriculum_generations},
+          {"reevaluate_survivors", s.reevaluate_survivors}};
 }
 
 TrialSettings apply_trials(TrialSettings s, const nlohmann::json& json) {
@@ -115,6 +118,8 @@ TrialSettings apply_trials(TrialSettings s, const nlohmann::json& json) {
       s.sls_seed = flag_from(key, v);
     } else if (key == "per_generation") {
       s.per_generation = flag_from(key, v);
+    } else if (key == "reevaluate_survivors") {
+      s.reevaluate_survivors = flag_from(key, v);
     } else if (key == "curriculum_generations") {
       if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 1000000)
         throw std::invalid_argument("trials.curriculum_generations must be an integer in [0, 1000000], got " + v.dump());

@@ -37,6 +37,10 @@ struct TrialSettings {
   /// Curriculum: over the first this many generations the drawn roughness and push force
   /// ranges open from their min to their max, (g + 1)/this of the way in generation g (0: off).
   int curriculum_generations = 0;
+  /// With per_generation: every generation the optimiser's survivors (the SSGA's population)
+  /// are evaluated again under that generation's trials, so none keeps the fitness of kinder
+  /// conditions ("reevaluation" events); CMA-ES keeps no survivors.
+  bool reevaluate_survivors = false;
 };
 
 std::string to_string(TrialSettings::Aggregate aggregate);

@@ -95,7 +95,7 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
       }
     }
   }
-  REQUIRE(documented.size() == 4);
+  REQUIRE(documented.size() == 5);  // run, evaluation, reevaluation, generation, done
   REQUIRE(optional["evaluation"] == std::set<std::string>{"aggregate", "trials"});
   for (const bool with_trials : {false, true}) {
     INFO("with trials: " << with_trials);

@@ -250,3 +250,52 @@ TEST_CASE("trials curriculum: the roughness and push ranges open over the first 
   CHECK(back.per_generation);
   CHECK(back.curriculum_generations == 7);
 }
+
+TEST_CASE("reevaluated survivors: the SSGA's population meets every generation's trials; resumes to the unbroken run") {
+  auto settings = small_on_trials();
+  settings.trials.per_generation = true;
+  settings.trials.reevaluate_survivors = true;
+  // A push of drawn force early in the short episode, so each generation's trials score differently.
+  settings.episode.disturbance.push_count = 1;
+  settings.episode.disturbance.push_start_s = 0.1;
+  settings.trials.push_force_n = evaluator::DrawRange{0.0, 20.0};
+  const eros::test::TempDir dir("eros_trials_reevaluate");
+  const std::string path = dir.file("r.jsonl");
+  {
+    evaluator::EvaluationPool pool(eros::test::eros_model(), 2);
+    evaluator::Evolution evolution(eros::test::eros_model(), pool, settings, path);
+    REQUIRE(evolution.run() == evaluator::EvolutionStatus::finished);
+    CHECK(pool.evaluations_done() == 3u * (4 + 3 * (4 + 2)));  // K × (population + generations × (population + λ))
+  }
+  const auto events = read_events(path);
+  std::map<int, int> reevaluated;
+  std::map<long long, double> first_fitness;       // by evaluation index
+  std::map<int, double> best_reevaluated;          // per generation
+  int changed = 0;
+  for (const auto& e : events) {
+    if (e["event"] == "evaluation") first_fitness[e["index"].get<long long>()] = e["fitness"]["total"].get<double>();
+    if (e["event"] == "reevaluation") {
+      const int g = e["generation"].get<int>();
+      ++reevaluated[g];
+      CHECK(e["aggregate"] == "worst");
+      const double f = e["fitness"]["total"].get<double>();
+      changed += f != first_fitness.at(e["id"].get<long long>());
+      best_reevaluated[g] = best_reevaluated.count(g) ? std::min(best_reevaluated[g], f) : f;
+    }
+    // The generation's best is among its survivors' new fitness and its offspring's: never
+    // worse than the best survivor as reevaluated.
+    if (e["event"] == "generation" && e["generation"].get<int>() > 0)
+      CHECK(e["best_fitness"]["total"].get<double>() <= best_reevaluated.at(e["generation"].get<int>()));
+  }
+  CHECK(reevaluated == std::map<int, int>{{1, 4}, {2, 4}, {3, 4}});
+  CHECK(changed > 0);  // new conditions, new fitness
+  settings.trials.reevaluate_survivors = false;
+  CHECK(evaluator::validate(settings).empty());
+  settings.trials.per_generation = false;
+  settings.trials.reevaluate_survivors = true;
+  CHECK(evaluator::validate(settings).find("reevaluate_survivors needs trials.per_generation") != std::string::npos);
+  settings.trials.per_generation = true;
+  const std::string broken = dir.file("broken.jsonl");
+  eros::test::run_interrupted_then_resumed(settings, broken, 2);
+  CHECK(read_events(broken) == events);
+}
