@@ -59,6 +59,17 @@ TEST_CASE("pitch-rate damping into the knees steadies the pitch rate", "[slow]")
   CHECK(damped.oscillation.rms_pitch_rate_rad_s < 0.95 * plain.oscillation.rms_pitch_rate_rad_s);  // measured 0.273 → 0.243
 }
 
+TEST_CASE("pitch-rate damping into the ankle pitches acts with its sign", "[slow]") {
+  cpg::BalanceFeedback damping, driving;
+  damping.ankle_pitch_per_pitch_rate = 0.05;
+  driving.ankle_pitch_per_pitch_rate = -0.05;
+  const evaluator::EpisodeResult a = walk(damping), b = walk(driving);
+  INFO("RMS pitch rate " << a.oscillation.rms_pitch_rate_rad_s << " at +0.05, " << b.oscillation.rms_pitch_rate_rad_s
+                         << " at −0.05");
+  REQUIRE_FALSE(a.fell);
+  CHECK(a.oscillation.rms_pitch_rate_rad_s < 0.95 * b.oscillation.rms_pitch_rate_rad_s);  // measured 0.261 against 0.289
+}
+
 TEST_CASE("torso roll into the ankle rolls changes the roll with its sign", "[slow]") {
   cpg::BalanceFeedback against, along;
   against.ankle_roll_per_torso_roll = -0.5;
@@ -97,6 +108,59 @@ TEST_CASE("a soft stance ankle in roll gives way to the bumps under the foot: th
   const double stiff_error = stance_error({}), soft_error = stance_error(soft);
   INFO("left ankle roll RMS error in stance " << stiff_error << " rad stiff, " << soft_error << " rad soft");
   CHECK(soft_error > 1.5 * stiff_error);
+}
+
+TEST_CASE("a soft ankle pitch reaches its servo: the ankle pitch's error grows", "[slow]") {
+  const int pitch_joint = test::eros_model().joint_index("left_ankle_pitch");
+  auto rms_error = [&](const cpg::BalanceFeedback& f) {
+    double sum = 0;
+    long n = 0;
+    walk(f, [&](const evaluator::EpisodeData& d) {
+      if (d.time_s < 4.0) return;
+      const double e = d.robot.joint_targets()[static_cast<std::size_t>(pitch_joint)] -
+                       d.sensors.joint_angle_rad[static_cast<std::size_t>(pitch_joint)];
+      sum += e * e;
+      ++n;
+    });
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  cpg::BalanceFeedback soft;
+  soft.ankle_pitch_stiffness = 0.5;
+  const double stiff_error = rms_error({}), soft_error = rms_error(soft);
+  INFO("left ankle pitch RMS error " << stiff_error << " rad stiff, " << soft_error << " rad at half stiffness");
+  CHECK(soft_error > 1.08 * stiff_error);  // measured 0.097 → 0.109
+}
+
+TEST_CASE("a soft swing ankle roll lands soft: the ankle gives way in the first 40 ms of stance on bumps", "[slow]") {
+  const auto& model = test::eros_model();
+  const int roll_joint = model.joint_index("left_ankle_roll");
+  auto landing_error = [&](const cpg::BalanceFeedback& f) {
+    evaluator::EpisodeSettings settings;
+    settings.feedback = f;
+    settings.terrain.roughness_m = 0.006;
+    settings.terrain.seed = 3;
+    double sum = 0, since_touchdown_s = 1;
+    long n = 0;
+    evaluator::run_episode(evaluator::EpisodeModel(model, settings), evaluator::WalkingProblem::default_genome(),
+                           [&](const evaluator::EpisodeData& d) {
+                             const auto& sole = d.sensors.sole_force_n;
+                             const bool loaded = sole[0] + sole[1] + sole[2] + sole[3] > 3;
+                             since_touchdown_s = loaded ? since_touchdown_s + 0.004 : 0;
+                             if (d.time_s < 3.0 || !loaded || since_touchdown_s > 0.04) return;
+                             const double e = d.robot.joint_targets()[static_cast<std::size_t>(roll_joint)] -
+                                              d.sensors.joint_angle_rad[static_cast<std::size_t>(roll_joint)];
+                             sum += e * e;
+                             ++n;
+                           });
+    REQUIRE(n > 10);
+    return std::sqrt(sum / static_cast<double>(n));
+  };
+  cpg::BalanceFeedback soft;
+  soft.ankle_roll_stiffness_swing = 0.2;
+  soft.load_filter_s = 0.04;  // the stance weight follows the load within some 40 ms
+  const double stiff_error = landing_error({}), soft_error = landing_error(soft);
+  INFO("left ankle roll RMS error in the first 40 ms of stance " << stiff_error << " rad stiff, " << soft_error << " rad soft in swing");
+  CHECK(soft_error > 1.2 * stiff_error);
 }
 
 TEST_CASE("entrainment by the soles' load balance reshapes the hip-roll oscillation", "[slow]") {
