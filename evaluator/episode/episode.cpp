@@ -112,10 +112,12 @@ void step_control(const EpisodeModel& model, EpisodeData& d) {
   }
   const robot_model::SensorReadings& read = d.noise.active() ? d.seen : d.sensors;
   const cpg::WalkingController& controller = model.controller();
+  // The CPG's own time runs at 1 unless the contact timing pathway slows or speeds it.
+  const double cpg_tick_s = tick_s * controller.cpg_time_rate(d.time_s, d.cpg, read);
   if (controller.cpg_inputs(d.time_s, read, model.network().neurons(), d.cpg_inputs))
-    d.cpg.step(tick_s, d.cpg_inputs);
+    d.cpg.step(cpg_tick_s, d.cpg_inputs);
   else
-    d.cpg.step(tick_s);
+    d.cpg.step(cpg_tick_s);
   controller.targets(d.time_s, tick_s, d.cpg, read, d.controller, d.targets_rad);
   if (d.sls) {
     d.sls->observe(read);

@@ -97,6 +97,8 @@ void fields(cpg::BalanceFeedback& s, V&& visit) {
   visit("load_filter_s", s.load_filter_s, "s: low-pass on each foot's share of the sole load (stance weight)");
   visit("cpg_input_per_torso_roll", s.cpg_input_per_torso_roll, "input per rad: torso roll into the hip-roll oscillators, + extensor, − flexor (Eq. 1's s_i; 0: off)");
   visit("cpg_input_per_load_balance", s.cpg_input_per_load_balance, "input per unit of (right − left)/(right + left) sole load, the same way (0: off)");
+  visit("cpg_hold_without_contact", s.cpg_hold_without_contact, "the CPG's time runs at 1 − this while a leg whose knee signal says stance carries under 3 N (0: off; up to 0.9)");
+  visit("cpg_advance_on_contact", s.cpg_advance_on_contact, "and at 1 + this × the swing share while a swinging leg already carries load (0: off; up to 2)");
   visit("hip_roll_per_capture_m", s.hip_roll_per_capture_m, "rad per m: lateral capture-point deviation from the walking line into the swing leg's hip roll (0: off)");
   visit("capture_height_m", s.capture_height_m, "m: pendulum height of the capture point, ω₀ = √(g/h)");
   visit("capture_line_filter_s", s.capture_line_filter_s, "s: low-pass of the torso's lateral position that is the walking line");

@@ -9,6 +9,7 @@ namespace eros::cpg {
 namespace {
 constexpr double kGravity_mps2 = 9.81;
 constexpr double kMinLoad_n = 1.0;  // below this the feet carry nothing: no stance/swing split
+constexpr double kContactN = 3.0;   // a foot carrying more is down (the gait metrics' rule)
 
 bool finite_in(double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; }
 
@@ -28,7 +29,7 @@ double low_pass(double previous, double input, double filter_s, double tick_s) {
 bool BalanceFeedback::active() const {
   return hip_roll_per_roll_rate != 0 || ankle_roll_per_roll_rate != 0 || knee_per_pitch_rate != 0 ||
          ankle_pitch_per_pitch_rate != 0 || ankle_roll_per_torso_roll != 0 || shapes_stiffness() || entrains() ||
-         hip_roll_per_capture_m != 0;
+         times_steps() || hip_roll_per_capture_m != 0;
 }
 
 std::string validate(const BalanceFeedback& f) {
@@ -47,6 +48,8 @@ std::string validate(const BalanceFeedback& f) {
     if (!finite_in(value, 0.01, 10)) return std::string(name) + " must be in [0.01, 10]";
   for (const auto& [name, value] : {std::pair{"rate_filter_s", f.rate_filter_s}, {"load_filter_s", f.load_filter_s}})
     if (!finite_in(value, 0, 10)) return std::string(name) + " must be in [0, 10] s";
+  if (!finite_in(f.cpg_hold_without_contact, 0, 0.9)) return "cpg_hold_without_contact must be in [0, 0.9]";
+  if (!finite_in(f.cpg_advance_on_contact, 0, 2)) return "cpg_advance_on_contact must be in [0, 2]";
   if (!finite_in(f.capture_height_m, 0.05, 2)) return "capture_height_m must be in [0.05, 2] m";
   if (!finite_in(f.capture_line_filter_s, 0.01, 100)) return "capture_line_filter_s must be in [0.01, 100] s";
   return {};
@@ -96,6 +99,19 @@ void add_balance_feedback(const BalanceFeedback& f, const BalanceJoints& joints,
     stiffness[joints.ankle_roll[side]] = 1 + ramp * (roll_factor - 1);
     stiffness[joints.ankle_pitch[side]] = 1 + ramp * (f.ankle_pitch_stiffness - 1);
   }
+}
+
+double cpg_time_rate(const BalanceFeedback& f, double ramp, const std::array<double, 2>& swing_share,
+                     const robot_model::SensorReadings& sensors) {
+  if (!f.times_steps()) return 1.0;
+  const std::array<double, 2> load_n = foot_loads_n(sensors);
+  double late = 0, early = 0;  // a stance leg still in the air; a swinging leg already down
+  for (std::size_t side = 0; side < 2; ++side) {
+    const bool down = load_n[side] > kContactN;
+    if (swing_share[side] == 0 && !down) late = 1;
+    if (swing_share[side] > 0 && down) early = std::max(early, swing_share[side]);
+  }
+  return 1 + ramp * (f.cpg_advance_on_contact * early - f.cpg_hold_without_contact * late);
 }
 
 void entrainment_inputs(const BalanceFeedback& f, const BalanceJoints& joints, double ramp,

@@ -32,6 +32,10 @@ struct BalanceFeedback {
   // Entrainment: torso roll and the sole load's lateral balance into the hip-roll oscillators.
   double cpg_input_per_torso_roll = 0;          ///< input s_i per rad (Eq. 1), ± into each hip-roll pair
   double cpg_input_per_load_balance = 0;        ///< per unit of (right − left) / (right + left) sole load
+  // Step timing from contact (Bit-Bots' walk): the CPG's time runs slower while a leg whose
+  // knee signal says stance has not touched down, faster while a swinging leg already has.
+  double cpg_hold_without_contact = 0;          ///< 0..0.9: the slowing (rate 1 − this)
+  double cpg_advance_on_contact = 0;            ///< 0..2: the speeding up (rate 1 + this)
   // Step width from the extrapolated centre of mass (capture point): the swing hip roll.
   double hip_roll_per_capture_m = 0;            ///< rad per m of lateral ξ deviation, swing leg only
   double capture_height_m = 0.3;                ///< m: pendulum height, ω₀ = √(g/h)
@@ -40,6 +44,7 @@ struct BalanceFeedback {
   /// Any pathway on: a gain nonzero or a stiffness factor not 1.
   bool active() const;
   bool entrains() const { return cpg_input_per_torso_roll != 0 || cpg_input_per_load_balance != 0; }
+  bool times_steps() const { return cpg_hold_without_contact != 0 || cpg_advance_on_contact != 0; }
   bool shapes_stiffness() const {
     return ankle_roll_stiffness_stance != 1 || ankle_roll_stiffness_swing != 1 || ankle_pitch_stiffness != 1;
   }
@@ -67,6 +72,11 @@ struct BalanceJoints {
 void add_balance_feedback(const BalanceFeedback& feedback, const BalanceJoints& joints, double ramp, double tick_s,
                           const robot_model::SensorReadings& sensors, const std::array<double, 2>& swing_share,
                           BalanceState& state, std::vector<double>& targets, std::vector<double>& stiffness);
+
+/// The CPG's time rate this tick (1: its own time; the contact timing pathway), from each
+/// leg's swing share (its knee signal) and its sole load, scaled in with the gait's ramp.
+double cpg_time_rate(const BalanceFeedback& feedback, double ramp, const std::array<double, 2>& swing_share,
+                     const robot_model::SensorReadings& sensors);
 
 /// The external inputs s_i (Eq. 1) of the entrainment pathway, one per neuron of `neurons`.
 void entrainment_inputs(const BalanceFeedback& feedback, const BalanceJoints& joints, double ramp,

@@ -58,6 +58,14 @@ bool WalkingController::cpg_inputs(double time_s, const robot_model::SensorReadi
   return true;
 }
 
+double WalkingController::cpg_time_rate(double time_s, const MatsuokaState& cpg,
+                                        const robot_model::SensorReadings& sensors) const {
+  if (!feedback_.times_steps()) return 1.0;
+  const double a = ramp(time_s);
+  return cpg::cpg_time_rate(feedback_, a,
+                            {swing_share(a * cpg.joint_signal(kKneeL)), swing_share(a * cpg.joint_signal(kKneeR))}, sensors);
+}
+
 double WalkingController::ramp(double t) const {
   if (t <= design_.ramp_start_s) return 0;
   if (t >= design_.ramp_end_s) return 1;

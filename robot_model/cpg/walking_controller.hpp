@@ -74,6 +74,8 @@ class WalkingController {
   /// Entrainment (BalanceFeedback): fills `inputs` with the oscillators' external inputs s_i
   /// and returns true, or returns false when the pathway is off (no inputs at all).
   bool cpg_inputs(double time_s, const robot_model::SensorReadings& sensors, int neurons, Eigen::VectorXd& inputs) const;
+  /// The CPG's time rate for this tick (contact timing, BalanceFeedback): 1 when off.
+  double cpg_time_rate(double time_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors) const;
   /// The posture the walk starts from (t = 0, no oscillation, no feedback).
   std::vector<double> initial_posture() const;
   /// 0 before the ramp, 1 after, a cosine in between.

@@ -204,3 +204,23 @@ TEST_CASE("the capture-point step width moves the swing hip with the lateral cap
   CHECK(largest > 0.005);
   CHECK(plain.front() == moved.front());  // before the ramp nothing changes
 }
+
+TEST_CASE("contact timing holds the CPG while a stance foot has not touched down", "[slow]") {
+  evaluator::EpisodeSettings settings;
+  settings.feedback.cpg_hold_without_contact = 0.6;
+  settings.terrain.roughness_m = 0.004;
+  settings.terrain.seed = 7003;
+  const evaluator::EpisodeModel model(test::eros_model(), settings);
+  double cpg_lag_s = 0;  // how far the CPG's own time falls behind the world's
+  long held_ticks = 0;
+  const evaluator::EpisodeResult r =
+      evaluator::run_episode(model, evaluator::WalkingProblem::default_genome(), [&](const evaluator::EpisodeData& d) {
+        const double rate = model.controller().cpg_time_rate(d.time_s, d.cpg, d.sensors);  // no noise: what it read
+        cpg_lag_s += model.tick_s() * (1 - rate);
+        held_ticks += rate < 1;
+      });
+  INFO("the CPG lagged the world by " << cpg_lag_s << " s over " << r.sim_seconds << " s, held on " << held_ticks << " ticks");
+  CHECK(held_ticks > 10);
+  CHECK(cpg_lag_s > 0.01);
+  CHECK(r.distance_m > 0.3);
+}

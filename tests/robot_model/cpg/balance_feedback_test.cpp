@@ -149,3 +149,17 @@ TEST_CASE("entrainment drives each hip-roll pair's extensor up and flexor down")
   }
   CHECK(inputs.cwiseAbs().sum() == Approx(4 * drive));  // nothing else
 }
+
+TEST_CASE("contact timing: the CPG's time slows while a stance leg is in the air, speeds while a swinging leg is down") {
+  BalanceFeedback f;
+  CHECK(cpg_time_rate(f, 1.0, {0, 1}, standing_on(0, 0)) == 1.0);  // off: its own time
+  f.cpg_hold_without_contact = 0.6;
+  f.cpg_advance_on_contact = 0.5;
+  CHECK(f.active());
+  CHECK(cpg_time_rate(f, 1.0, {0, 1}, standing_on(30, 0)) == Approx(1.0));        // left stance down, right swinging up
+  CHECK(cpg_time_rate(f, 1.0, {0, 1}, standing_on(0, 0)) == Approx(1 - 0.6));     // the stance leg has not landed
+  CHECK(cpg_time_rate(f, 1.0, {0, 0.5}, standing_on(20, 10)) == Approx(1 + 0.5 * 0.5));  // the swinging leg is down early
+  CHECK(cpg_time_rate(f, 0.5, {0, 1}, standing_on(0, 0)) == Approx(1 - 0.5 * 0.6));  // scaled in with the ramp
+  f.cpg_hold_without_contact = 0.95;
+  CHECK(validate(f).find("cpg_hold_without_contact") != std::string::npos);
+}
