@@ -30,10 +30,11 @@ import copy
 import json
 import os
 import random
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import eroslib  # noqa: E402  the shared `eros eval` wrapper
 REPO = os.path.dirname(HERE)
 
 # (setting, low, high, start when the start file does not set it)
@@ -162,11 +163,7 @@ def main():
 
     def evaluate(job):
         genome, settings = job
-        done = subprocess.run([a.eros, "eval", "--genome", ",".join(repr(g) for g in genome),
-                               "--settings", json.dumps(settings)], capture_output=True, text=True)
-        if done.returncode != 0:
-            raise RuntimeError(f"eros eval refused a candidate: {done.stderr.strip()}")
-        return json.loads(done.stdout)
+        return eroslib.run_eval(a.eros, genome, settings=settings)
 
     os.makedirs(a.out, exist_ok=True)
     optimiser = CMA(mean=unit0, sigma=a.sigma, bounds=np.array([[0.0, 1.0]] * len(unit0)), seed=a.seed)
@@ -179,8 +176,8 @@ def main():
             jobs = [(candidate(u)[0], merge(candidate(u)[1], c)) for u in units for c in trial_settings]
             try:
                 results = list(pool.map(evaluate, jobs))
-            except RuntimeError as e:
-                fail(str(e))
+            except eroslib.EvalError as e:
+                fail(f"eros eval refused a candidate: {e}")
             k = len(trial_settings)
             scored = [score(results[i * k:(i + 1) * k], a.min_speed) for i in range(len(units))]
             optimiser.tell([(u, s[0]) for u, s in zip(units, scored)])

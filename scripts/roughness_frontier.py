@@ -18,23 +18,16 @@ import concurrent.futures
 import copy
 import json
 import os
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import eroslib  # noqa: E402  the shared `eros eval` wrapper
 
 
 def fail(message, code=2):
     print(f"roughness_frontier: {message}", file=sys.stderr)
     sys.exit(code)
-
-
-def evaluate(eros, genome, settings):
-    done = subprocess.run([eros, "eval", "--genome", ",".join(repr(g) for g in genome), "--settings", json.dumps(settings)],
-                          capture_output=True, text=True)
-    if done.returncode != 0:
-        raise RuntimeError(done.stderr.strip())
-    return json.loads(done.stdout)
 
 
 def main():
@@ -78,8 +71,8 @@ def main():
                                                                "seed": a.seed_base + s})
                     jobs.append(settings)
             try:
-                results = list(pool.map(lambda s: evaluate(a.eros, genome, s), jobs))
-            except RuntimeError as e:
+                results = list(pool.map(lambda s: eroslib.run_eval(a.eros, genome, settings=s), jobs))
+            except eroslib.EvalError as e:
                 fail(f"{name}: eros eval failed: {e}", 1)
             flat, rough = results[0], results[1:]
             upright = [sum(not r["fell"] for r in rough[i * a.grounds:(i + 1) * a.grounds]) for i in range(len(heights))]

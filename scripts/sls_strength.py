@@ -16,14 +16,13 @@ made; the candidates are fixed below. Standard library only; exit 2 on a bad inp
 
 import argparse
 import concurrent.futures
-import json
 import os
 import statistics
-import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import eroslib  # noqa: E402  the shared `eros eval` wrapper
 import sls_experiment  # noqa: E402  the experiment's disturbances and genome choice
 
 EARLIER_GAINS = {"pitch_tilt_gain_rad": -0.05, "roll_tilt_gain_rad": 0.05, "pitch_rate_gain_rad": -0.03,
@@ -49,14 +48,6 @@ CANDIDATES = [
     ("earlier gains, normalisation x2", dict(EARLIER_GAINS, **{k: 2 * v for k, v in SCALES.items()})),
     ("earlier gains, normalisation x4", dict(EARLIER_GAINS, **{k: 4 * v for k, v in SCALES.items()})),
 ]
-
-
-def evaluate(eros, genome, settings):
-    command = [eros, "eval", "--genome", ",".join(repr(g) for g in genome), "--settings", json.dumps(settings)]
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        sys.exit(f"sls_strength: eros eval failed: {done.stderr.strip()}")
-    return json.loads(done.stdout)
 
 
 def main():
@@ -92,7 +83,11 @@ def main():
                     settings = {"disturbance": dict(sls_experiment.DISTURBANCE, seed=seed, push_force_n=force)}
                     settings["sls"] = dict(sls, enabled=True) if sls is not None else {"enabled": False}
                     jobs.append(settings)
-            results = list(pool.map(lambda s: evaluate(a.eros, genome, s), jobs))
+            try:
+                results = list(pool.map(lambda s: eroslib.run_eval(a.eros, genome, settings=s), jobs))
+            except eroslib.EvalError as e:
+                print(f"sls_strength: eros eval failed: {e}", file=sys.stderr)
+                sys.exit(1)
             mean = lambda key: statistics.mean(r["oscillation"][key] for r in results)
             lines.append(f"| {name} | {sum(r['fell'] for r in results)}/{len(results)} | {mean('rms_roll_rad'):.4f} | "
                          f"{mean('rms_pitch_rad'):.4f} | {statistics.mean(r['distance_m'] for r in results):.3f} |")
