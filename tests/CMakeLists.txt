@@ -101,8 +101,9 @@ if(EROS_PYTHON)
   add_test(NAME battery_small
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/battery_check.py $<TARGET_FILE:eros>)
   set_tests_properties(battery_small PROPERTIES LABELS "e2e;slow")
-  add_test(NAME eroslib_check
-           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/eroslib_check.py $<TARGET_FILE:eros>)
+  # The eros package's client against the binary (and eros.paper's genome against eval's default).
+  add_test(NAME client_check
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/client_check.py $<TARGET_FILE:eros>)
   # A real full disk (a small tmpfs in a private mount namespace); skipped where none can be made.
   add_test(NAME full_disk_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/full_disk_check.py
                                         $<TARGET_FILE:eros>)
@@ -115,7 +116,7 @@ if(EROS_PYTHON)
   add_test(NAME slurm_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/slurm_check.py $<TARGET_FILE:eros>)
   set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
-  set_tests_properties(eroslib_check scripts_check PROPERTIES LABELS "e2e;slow")
+  set_tests_properties(client_check scripts_check PROPERTIES LABELS "e2e;slow")
   # The 3D replay page and the live dashboard in headless Chromium over WebDriver (software
   # WebGL); skipped without chromium, chromedriver or Pillow. Its own deadline is 240 s.
   add_test(NAME browser_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/browser_check.py

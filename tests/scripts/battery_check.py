@@ -16,8 +16,10 @@ import subprocess
 import sys
 import tempfile
 
-BATTERY = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts", "battery.py")
-DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]  # eros eval's default genome
+SCRIPTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts")
+BATTERY = os.path.join(SCRIPTS, "battery.py")
+sys.path.insert(0, SCRIPTS)
+from eros.paper import PAPER_BEST_GENOME as DEFAULT_GENOME  # noqa: E402  eros eval's default genome
 
 
 def check(condition, message):

@@ -32,16 +32,20 @@ import time
 import checklib
 from checklib import events, lines
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts"))
+from eros.paper import PAPER_BEST_GENOME  # noqa: E402
+
 MPIRUN = ["mpirun", "--oversubscribe"]
 ENV = checklib.mpi_env()
-REQUESTS = ('{"type":"evaluate","id":1,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12],'
+BEST = json.dumps(PAPER_BEST_GENOME, separators=(",", ":"))  # [1.546,1.23,...]
+REQUESTS = ('{"type":"evaluate","id":1,"genomes":[' + BEST + ','
             '[1.5,1.5,1.5,1.5,1.5,1.5,1.5],[1.2,1.3,1.4,1.5,1.6,1.7,1.8],[2,2,2,2,2,2,2]],"settings":{"seconds":1}}\n'
             '{"type":"status","id":2}\n'
             # an episode that diverges (a torso faster than 0.01 m/s counts as a runaway): invalid, as on threads
             '{"type":"evaluate","id":3,"genomes":[[1.5,1.5,1.5,1.5,1.5,1.5,1.5]],'
             '"settings":{"seconds":1,"episode":{"runaway_speed_mps":0.01}}}\n'
             # uneven ground: the worker draws the same heightfield from the settings
-            '{"type":"evaluate","id":4,"genomes":[[1.546,1.23,1.901,1.676,2.158,1.39,1.12]],'
+            '{"type":"evaluate","id":4,"genomes":[' + BEST + '],'
             '"settings":{"seconds":3,"episode":{"terrain":{"roughness_m":0.003,"seed":9}}}}\n')
 
 

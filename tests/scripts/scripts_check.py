@@ -2,8 +2,9 @@
 """Every script in scripts/, scripts/examples/ (and its slurm/) and tests/scripts/ is executable, starts
 with the project's shebang (#!/usr/bin/python3 or #!/usr/bin/env bash) and answers
 --help with its usage (exit 0, nothing built or run), from any working directory.
-scripts/eroslib.py, scripts/viewerlib.py and tests/scripts/checklib.py are modules (no shebang, not executable);
-scripts/lib.sh is sourced.
+scripts/eroslib.py, tests/scripts/checklib.py, tests/scripts/browserlib.py and every file of the
+eros package (scripts/eros/) are modules (no shebang, not executable); scripts/lib.sh is
+sourced. No Python file in scripts/ or tests/scripts/ is over MAX_LINES lines.
 
     /usr/bin/python3 tests/scripts/scripts_check.py
 
@@ -19,9 +20,40 @@ ROOT = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..")
 FOLDERS = ["scripts", os.path.join("scripts", "examples"), os.path.join("scripts", "examples", "slurm"),
            os.path.join("tests", "scripts")]
 SHEBANG = {".py": "#!/usr/bin/python3", ".sh": "#!/usr/bin/env bash", ".sbatch": "#!/usr/bin/env bash"}
-MODULES = {os.path.join("scripts", "eroslib.py"), os.path.join("scripts", "viewerlib.py"),
-           os.path.join("tests", "scripts", "checklib.py")}
+MODULES = {os.path.join("scripts", "eroslib.py"), os.path.join("tests", "scripts", "checklib.py"),
+           os.path.join("tests", "scripts", "browserlib.py")}
+PACKAGE = os.path.join("scripts", "eros")
+MAX_LINES = 500
 SOURCED = {os.path.join("scripts", "lib.sh")}
+
+
+def package_problems():
+    """The eros package's files are modules: no shebang, not executable."""
+    problems = []
+    for folder, _, names in os.walk(os.path.join(ROOT, PACKAGE)):
+        for name in sorted(names):
+            path = os.path.join(folder, name)
+            if not name.endswith(".py"):
+                continue
+            with open(path) as f:
+                first = f.readline()
+            if first.startswith("#!") or os.access(path, os.X_OK):
+                problems.append(f"{os.path.relpath(path, ROOT)}: a module of the package (no shebang, not executable)")
+    return problems
+
+
+def long_files():
+    """Python files over MAX_LINES lines, in scripts/ and tests/scripts/."""
+    problems = []
+    for top in ("scripts", os.path.join("tests", "scripts")):
+        for folder, _, names in os.walk(os.path.join(ROOT, top)):
+            for name in sorted(n for n in names if n.endswith(".py")):
+                path = os.path.join(folder, name)
+                with open(path, encoding="utf-8") as f:
+                    count = sum(1 for _ in f)
+                if count > MAX_LINES:
+                    problems.append(f"{os.path.relpath(path, ROOT)}: {count} lines (at most {MAX_LINES}: split it)")
+    return problems
 
 
 def main():
@@ -53,6 +85,7 @@ def main():
             if done.returncode != 0 or len(done.stdout.strip().splitlines()) < 2:
                 problems.append(f"{relative} --help: exit {done.returncode}, {len(done.stdout)} bytes of usage; "
                                 f"stderr: {done.stderr.strip()[-300:]}")
+    problems += package_problems() + long_files()
     for p in problems:
         print(f"scripts_check: {p}", file=sys.stderr)
     if problems:

@@ -17,7 +17,7 @@ import time
 
 SCRIPTS = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts")
 sys.path.insert(0, SCRIPTS)
-import eroslib  # noqa: E402
+from eros.io import read_json_lines  # noqa: E402
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("eros", help="the eros binary")
@@ -64,7 +64,7 @@ with tempfile.TemporaryDirectory() as out:
     events = os.path.join(out, "points", "000.jsonl")
 
     def outcome_of(path):
-        parsed = eroslib.read_json_lines(path)
+        parsed = read_json_lines(path)
         return [(e["genome"], e["fitness"]) for e in parsed if e["event"] == "evaluation"], \
                [e["best_genome"] for e in parsed if e["event"] == "done"]
 

@@ -1,180 +1,20 @@
-"""What the scripts share: finding the eros binary, `eros serve` as a batch evaluator,
-one `eros eval` wrapper, reading JSON-lines files, and matplotlib for files.
-
-Standard library only (matplotlib is imported by pyplot(), when a script draws). A script
-in scripts/ imports it with
-
-    sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-    import eroslib
-
-so that it runs from any working directory.
-
-    eros = eroslib.default_eros()              # $EROS, else <repo>/build/eros
-    with eroslib.Server(eros, threads=2) as server:
-        results = server.evaluate(genomes, {"seconds": 3})   # one result per genome, in order
-    result = eroslib.run_eval(eros, genome, seconds=3)      # one `eros eval`: EvalError if it fails
-
-The protocol is docs/server.md; result fields are docs/events.md.
-"""
+"""`eros serve` as a batch evaluator: Server starts it on a pipe or on TCP, sends batches of
+genomes (ask/tell: ask for genomes, evaluate them in one request, tell the scores back),
+and returns one result per genome, in order. The protocol is docs/server.md; the result
+fields are docs/events.md."""
 import itertools
 import json
-import os
 import queue
-import socket
 import subprocess
-import sys
 import tempfile
 import threading
 
-REPO = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
-BUILD_EROS = os.path.join(REPO, "build", "eros")
+from eros.client.binary import default_eros
+from eros.client.errors import RequestError, ServerError
+from eros.client.transport import Connection, Pipe, Socket
+
 MAX_BATCH = 1024  # eros serve --max-batch default: longer genome lists are sent in several requests
 PROTOCOL_FIELDS = ("type", "id", "schema", "index")  # what a server result has beyond eval's fields
-
-
-# --- the binary --------------------------------------------------------------------------------
-
-def default_eros():
-    """The eros binary: the EROS environment variable when set, else <repo>/build/eros."""
-    return os.environ.get("EROS") or BUILD_EROS
-
-
-def add_eros_argument(parser):
-    """The --eros option every script takes (default: default_eros())."""
-    parser.add_argument("--eros", default=default_eros(), metavar="PATH",
-                        help="the eros binary (default: $EROS, else <repo>/build/eros: %(default)s)")
-
-
-def require_eros(path, prog=None):
-    """Exits with a message when PATH is not an executable file."""
-    if not (os.path.isfile(path) and os.access(path, os.X_OK)):
-        prefix = f"{prog}: " if prog else ""
-        sys.exit(f"{prefix}{path}: no eros binary (build it first: scripts/run.sh or cmake --build build; "
-                 "or give --eros PATH, or set EROS)")
-
-
-def six_decimals(genome):
-    """The genes as `--genome` text written with f"{g:.6f}" gives them to eros: send these
-    to the server to evaluate exactly what such an `eros eval` evaluated."""
-    return [float(f"{g:.6f}") for g in genome]
-
-
-# --- eros eval ---------------------------------------------------------------------------------
-
-class EvalError(RuntimeError):
-    """`eros eval` exited non-zero: the command, its exit code and its stderr."""
-
-    def __init__(self, command, returncode, stderr):
-        self.command, self.returncode, self.stderr = list(command), returncode, stderr
-        super().__init__(f"{' '.join(self.command)}: exit {returncode}: {stderr}")
-
-
-def eval_command(eros, genome=None, *, seconds=None, settings=None, sls=None, trace=None, args=()):
-    """The `eros eval` command line. Genes are written with repr (the exact doubles);
-    round them first (six_decimals) for the old f"{g:.6f}" genomes."""
-    command = [eros, "eval"]
-    if seconds is not None:
-        command += ["--seconds", str(seconds)]
-    if genome is not None:
-        command += ["--genome", ",".join(repr(float(g)) for g in genome)]
-    if settings is not None:
-        command += ["--settings", json.dumps(settings)]
-    if sls is not None:
-        command += ["--sls", "on" if sls else "off"]
-    if trace is not None:
-        command += ["--trace", trace]
-    return command + list(args)
-
-
-def run_eval(eros, genome=None, **options):
-    """Runs one `eros eval` (options: see eval_command) and returns its JSON result; raises
-    EvalError (command, exit code, stderr) when it fails."""
-    command = eval_command(eros, genome, **options)
-    done = subprocess.run(command, capture_output=True, text=True)
-    if done.returncode != 0:
-        raise EvalError(command, done.returncode, done.stderr.strip())
-    return json.loads(done.stdout)
-
-
-# --- eros serve --------------------------------------------------------------------------------
-
-class ServerError(RuntimeError):
-    """`eros serve` failed: it exited, closed its output, or answered what was not asked."""
-
-
-class RequestError(ServerError):
-    """The server refused a request with an `error` response (code, message: docs/server.md)."""
-
-    def __init__(self, code, message, request_id=None):
-        self.code, self.message, self.request_id = code, message, request_id
-        hint = ""
-        if code == "unknown_field" and "'settings.episode'" in str(message):
-            hint = " (this eros is older than per-request episode settings: rebuild it)"
-        super().__init__(f"eros serve refused request {request_id}: {code}: {message}{hint}")
-
-
-class _Pipe:
-    def __init__(self, process):
-        self.process = process
-
-    def send(self, line):
-        self.process.stdin.write(line)
-        self.process.stdin.flush()
-
-    def receive(self):
-        return self.process.stdout.readline()
-
-    def close(self):
-        try:
-            self.process.stdin.close()
-        except OSError:
-            pass
-
-
-class _Socket:
-    def __init__(self, host, port):
-        self.socket = socket.create_connection((host, port))
-        self.stream = self.socket.makefile("rb")
-
-    def send(self, line):
-        self.socket.sendall(line)
-
-    def receive(self):
-        return self.stream.readline()
-
-    def close(self):
-        self.stream.close()
-        self.socket.close()
-
-
-class _Connection:
-    """One client stream: its batches run one after another in the server."""
-
-    def __init__(self, transport):
-        self.transport = transport
-        self.abandoned = set()  # ids of requests whose answers nobody waits for any more
-
-    def send(self, request):
-        self.transport.send((json.dumps(request) + "\n").encode())
-
-    def receive(self):
-        """The next response that is not for an abandoned request; None at the end of the stream."""
-        while True:
-            line = self.transport.receive()
-            if not line:
-                return None
-            if not line.strip():
-                continue
-            try:
-                response = json.loads(line)
-            except json.JSONDecodeError:
-                raise ServerError(f"eros serve wrote a line that is not JSON: {line[:200]!r}") from None
-            rid = response.get("id") if isinstance(response, dict) else None
-            if rid in self.abandoned:
-                if response.get("type") in ("batch_done", "error"):
-                    self.abandoned.discard(rid)
-                continue
-            return response
 
 
 class Server:
@@ -225,7 +65,7 @@ class Server:
             if self.transport == "pipe":
                 self.process = subprocess.Popen(self.command, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                                 stderr=self._stderr)
-                self.connections.append(_Connection(_Pipe(self.process)))
+                self.connections.append(Connection(Pipe(self.process)))
             else:
                 self.process = subprocess.Popen(self.command + ["--listen", "0"], stdin=subprocess.DEVNULL,
                                                 stdout=subprocess.PIPE, stderr=self._stderr)
@@ -237,7 +77,7 @@ class Server:
                 if not isinstance(hello, dict) or hello.get("type") != "listening":
                     raise ServerError(self._failure(f"no 'listening' line (got {first[:200]!r})", ended=not first))
                 for _ in range(connections):
-                    self.connections.append(_Connection(_Socket(hello["host"], hello["port"])))
+                    self.connections.append(Connection(Socket(hello["host"], hello["port"])))
         except OSError as e:
             self.kill()
             raise ServerError(f"{' '.join(self.command)}: cannot start: {e}") from e
@@ -261,6 +101,11 @@ class Server:
     def evaluate(self, genomes, settings=None):
         """One batch: the results of GENOMES under SETTINGS, in genome order."""
         return self.evaluate_many([(genomes, settings)])[0]
+
+    def fitnesses(self, genomes, settings=None):
+        """One batch, as an optimiser's tell step wants it: the total fitness (lower is better)
+        of each of GENOMES under SETTINGS, in genome order."""
+        return [result["fitness"]["total"] for result in self.evaluate(genomes, settings)]
 
     def evaluate_episodes(self, episodes, errors="raise"):
         """[(genome, settings), ...] -> one result per episode, in order; episodes with equal
@@ -426,89 +271,3 @@ class Server:
         else:
             self.kill()
         return False
-
-
-# --- JSON lines --------------------------------------------------------------------------------
-
-def read_json_lines(path, growing=False):
-    """The JSON objects of a JSON-lines file, one per line; blank lines are skipped. A line
-    that is not JSON raises ValueError (path:line), except, with growing=True, the last
-    line: one the writer has not finished yet is left out."""
-    with open(path, encoding="utf-8") as f:
-        lines = f.readlines()
-    out = []
-    for number, line in enumerate(lines, 1):
-        if not line.strip():
-            continue
-        try:
-            out.append(json.loads(line))
-        except json.JSONDecodeError as e:
-            if growing and number == len(lines):
-                break  # still being written
-            raise ValueError(f"{path}:{number} is not a JSON line: {e}") from None
-    return out
-
-
-# --- matplotlib --------------------------------------------------------------------------------
-
-def run_genes(run_event):
-    """[(name, min, max)] of a run event: its `genes`, or S1..S7 in the episode's gene range
-    (files from before the run event named them)."""
-    if "genes" in run_event:
-        return [(g["name"], g["min"], g["max"]) for g in run_event["genes"]]
-    r = run_event["settings"]["episode"]["genes"]
-    return [(f"S{i}", r["min"], r["max"]) for i in range(1, 8)]
-
-
-def fitness_weights(run_event):
-    """(ε1, ε2, ε3) of a run event's episode fitness (Eq. 10)."""
-    f = run_event["settings"]["episode"]["fitness"]
-    return float(f["epsilon_pitch"]), float(f["epsilon_roll"]), float(f["epsilon_velocity"])
-
-
-def fig8_parts(weights, fitness):
-    """Fig. 8's (stability, speed) parts of a fitness: ε1·σ̄_pitch + ε2·σ̄_roll and ε3·v̄′."""
-    e1, e2, e3 = weights
-    return (e1 * float(fitness["tilt_pitch"]) + e2 * float(fitness["tilt_roll"]),
-            e3 * float(fitness["velocity_shortfall"]))
-
-
-class TraceError(ValueError):
-    """A file that is not a readable eros trace; the message names it and says why."""
-
-
-def parse_trace(path):
-    """An `eros eval --trace` file as (header, ticks, result): result is the closing
-    trace_result line, None in a trace cut short (a full disk, a kill), whose half-written
-    last line is left out. TraceError if it is not a trace."""
-    try:
-        lines = read_json_lines(path, growing=True)
-    except UnicodeDecodeError:
-        raise TraceError(f"{path}: not an eros trace (not text)") from None
-    except OSError as e:
-        raise TraceError(f"cannot read {path}: {e.strerror}") from None
-    except ValueError as e:  # a line before the last that is not JSON: the message names it
-        raise TraceError(str(e)) from None
-    if not lines or not all(isinstance(line, dict) for line in lines) or lines[0].get("event") != "trace_header":
-        raise TraceError(f"{path}: not an eros trace (no trace_header line)")
-    result = lines[-1] if len(lines) > 1 and lines[-1].get("event") == "trace_result" else None
-    ticks = lines[1:-1] if result is not None else lines[1:]
-    if not ticks:
-        raise TraceError(f"{path}: the trace has no ticks")
-    return lines[0], ticks, result
-
-
-def read_trace(path):
-    """parse_trace for a script's main: exits with the message if it is not a trace."""
-    try:
-        return parse_trace(path)
-    except TraceError as e:
-        sys.exit(str(e))
-
-
-def pyplot():
-    """matplotlib.pyplot on the Agg backend (PNG files, no display needed)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    return plt

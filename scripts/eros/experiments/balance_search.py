@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """A small search for a robust walker: CMA-ES over a genome and the balance pathways' gains.
 
 Starts from a genome file ({name, genome, episode}, as scripts/battery.py reads) and searches
@@ -32,10 +31,7 @@ import os
 import random
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import eroslib  # noqa: E402  the shared `eros eval` wrapper
-REPO = os.path.dirname(HERE)
+from eros.client import default_eros, EvalError, run_eval
 
 # (setting, low, high, start when the start file does not set it)
 PARAMETERS = [
@@ -122,7 +118,7 @@ def main():
     parser.add_argument("--sigma", type=float, default=0.15, help="CMA-ES step size in the unit cube")
     parser.add_argument("--seed", type=int, default=7, help="CMA-ES seed")
     parser.add_argument("--threads", type=int, default=os.cpu_count() or 1)
-    parser.add_argument("--eros", default=os.path.join(REPO, "build", "eros"))
+    parser.add_argument("--eros", default=default_eros())
     a = parser.parse_args()
     try:
         import numpy as np
@@ -163,7 +159,7 @@ def main():
 
     def evaluate(job):
         genome, settings = job
-        return eroslib.run_eval(a.eros, genome, settings=settings)
+        return run_eval(a.eros, genome, settings=settings)
 
     os.makedirs(a.out, exist_ok=True)
     optimiser = CMA(mean=unit0, sigma=a.sigma, bounds=np.array([[0.0, 1.0]] * len(unit0)), seed=a.seed)
@@ -176,7 +172,7 @@ def main():
             jobs = [(candidate(u)[0], merge(candidate(u)[1], c)) for u in units for c in trial_settings]
             try:
                 results = list(pool.map(evaluate, jobs))
-            except eroslib.EvalError as e:
+            except EvalError as e:
                 fail(f"eros eval refused a candidate: {e}")
             k = len(trial_settings)
             scored = [score(results[i * k:(i + 1) * k], a.min_speed) for i in range(len(units))]

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """A fixed robustness battery: each genome walks every cell of grounds x pushes x frictions
 on the same seeds, with sensor noise on throughout; falls, distance and speed per cell.
 The episodes go through one `eros serve` (its thread pool, many one-episode batches at once).
@@ -44,8 +43,9 @@ import sys
 import textwrap
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, EvalError, RequestError, require_eros, run_eval, Server, ServerError
+from eros.io import read_json_lines
+from eros.plots.mpl import pyplot
 
 GROUNDS = [("flat", 0.0), ("rough_1cm", 0.01)]
 GROUND_LABEL = {"flat": "flat", "rough_1cm": "±1 cm"}
@@ -105,7 +105,7 @@ def genome_file(path):
 def events_genome(path):
     """Run 0's best genome (its done event) with that run's episode settings (its run event)."""
     try:
-        events = eroslib.read_json_lines(path)
+        events = read_json_lines(path)
     except OSError as e:
         fail(f"{path}: cannot read: {e.strerror}")
     except (ValueError, UnicodeDecodeError) as e:
@@ -122,9 +122,9 @@ def events_genome(path):
 def eros_defaults(eros):
     """eros eval's default genome and every episode setting's default, by dotted path."""
     try:
-        genome = eroslib.run_eval(eros, seconds=0.01)["genome"]
+        genome = run_eval(eros, seconds=0.01)["genome"]
         listed = subprocess.run([eros, "eval", "--list-settings"], capture_output=True, text=True, check=True)
-    except (eroslib.EvalError, subprocess.CalledProcessError) as e:
+    except (EvalError, subprocess.CalledProcessError) as e:
         fail(f"eros eval failed: {e}", 1)
     return genome, {d["path"]: d["default"] for d in map(json.loads, listed.stdout.splitlines()) if d}
 
@@ -164,19 +164,19 @@ def run_battery(a, genomes):
     chunk = 16 * threads
     out, started, shown = [], time.monotonic(), 0.0
     try:
-        with eroslib.Server(a.eros, threads=a.threads, connections=2 * threads) as server:
+        with Server(a.eros, threads=a.threads, connections=2 * threads) as server:
             for first in range(0, len(episodes), chunk):
                 part = episodes[first:first + chunk]
                 answers = server.evaluate_episodes([e for _, e in part], errors="return")
                 for (key, (_, settings)), answer in zip(part, answers):
-                    if isinstance(answer, eroslib.RequestError):
+                    if isinstance(answer, RequestError):
                         fail(f"genome '{genomes[key[0]]['name']}': eros refused it: {answer.message}")
                     out.append((key, answer))
                 now = time.monotonic()
                 if not a.quiet and (now - shown >= 3 or len(out) == len(episodes)):
                     shown = now
                     print(f"battery: {len(out)}/{len(episodes)} episodes, {now - started:.0f} s", file=sys.stderr)
-    except eroslib.ServerError as e:
+    except ServerError as e:
         fail(str(e), 1)
     return out
 
@@ -291,7 +291,7 @@ def markdown(report):
 
 
 def heatmaps(report, path):
-    plt = eroslib.pyplot()
+    plt = pyplot()
     genomes = report["genomes"]
     rows = [(g, mu) for g, _ in GROUNDS for mu in FRICTIONS]
     fig, axes = plt.subplots(1, len(genomes), figsize=(2.2 + 3.2 * len(genomes), 4.2), squeeze=False, sharey=True)
@@ -328,7 +328,7 @@ def main():
     p.add_argument("--push-start", type=float, default=3.0,
                    help="disturbance.push_start_s (s, default 3: after the CPG's ramp)")
     p.add_argument("--threads", type=int, default=0, help="eros serve worker threads (default 0: all cores)")
-    eroslib.add_eros_argument(p)
+    add_eros_argument(p)
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     a = p.parse_intermixed_args()
     if a.seeds < 1:
@@ -342,7 +342,7 @@ def main():
     genomes = [genome_file(path) for path in a.genomes] + [events_genome(path) for path in a.events]
     if not genomes and not a.default:
         p.error("no genome: give GENOME.json files, --default or --events FILE")
-    eroslib.require_eros(a.eros, "battery")
+    require_eros(a.eros, "battery")
     default_genome, defaults = eros_defaults(a.eros)
     if a.default:
         genomes.append({"name": "default", "genome": default_genome, "episode": {}})

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """How far the pool on Open MPI scales from this machine: the figures behind the model in
 docs/scaling.md. Each figure is an `eros evolve` of a few generations with many offspring
 each, timed from its own events (evaluations per second between the end of generation 1
@@ -25,8 +24,8 @@ import subprocess
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, require_eros
+from eros.io import read_json_lines
 
 ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 GENES = 7
@@ -45,7 +44,7 @@ def evolve_rate(command, offspring, seconds, generations, work):
                           text=True, env=ENV, timeout=3600)
     if done.returncode != 0:
         sys.exit(f"bench_mpi: {' '.join(launch + options)} exited {done.returncode}: {done.stderr}")
-    gens = [e for e in eroslib.read_json_lines(out) if e["event"] == "generation"]
+    gens = [e for e in read_json_lines(out) if e["event"] == "generation"]
     first, last = gens[0], gens[-1]  # cumulative evaluations = rate x time, both since the evolution began
     evaluations = last["evaluations_per_s"] * last["wall_s"] - first["evaluations_per_s"] * first["wall_s"]
     return evaluations / (last["wall_s"] - first["wall_s"])
@@ -57,13 +56,13 @@ def median_rate(command, offspring, seconds, generations, repeats, work):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    eroslib.add_eros_argument(ap)
+    add_eros_argument(ap)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--offspring", type=int, default=64, help="episodes per generation of figure 1")
     ap.add_argument("--seconds", type=float, default=2.0, help="episode length of figure 1")
     ap.add_argument("--short-offspring", type=int, default=1000, help="episodes per generation of figure 2")
     args = ap.parse_args()
-    eroslib.require_eros(args.eros, "bench_mpi")
+    require_eros(args.eros, "bench_mpi")
     eros = os.path.abspath(args.eros)
     mpirun = ["mpirun", "--oversubscribe"]
     work = tempfile.mkdtemp(prefix="bench_mpi_")

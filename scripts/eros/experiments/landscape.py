@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The fitness landscape the GA starts from: N genomes drawn uniformly in [h_min, h_max]^7
 (seeded), their episodes run as one batch through `eros serve` (its CPG check, which the
 server does not compute, through a short `eros eval` per genome). Reports the share whose
@@ -15,22 +14,23 @@ import os
 import random
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.checkout import REPO
+from eros.client import add_eros_argument, EvalError, require_eros, run_eval, Server, ServerError, six_decimals
+from eros.plots.mpl import pyplot
 
-plt = eroslib.pyplot()
+plt = pyplot()
 
 CPG_CHECK_SECONDS = 0.002  # `eros eval` analyses the CPG alone whatever the episode length: one step suffices
 
 
 def evaluate(eros, genomes, seconds, jobs):
     """The `eros eval` result of each genome (wall_ms aside), sent as --genome with 6 decimals."""
-    genomes = [eroslib.six_decimals(g) for g in genomes]
-    with eroslib.Server(eros, threads=jobs or 0, settings={"seconds": seconds}) as server:
+    genomes = [six_decimals(g) for g in genomes]
+    with Server(eros, threads=jobs or 0, settings={"seconds": seconds}) as server:
         results = server.evaluate(genomes)
     if any("cpg" not in r for r in results):
         with concurrent.futures.ThreadPoolExecutor(jobs or None) as pool:
-            cpgs = list(pool.map(lambda g: eroslib.run_eval(eros, g, seconds=CPG_CHECK_SECONDS)["cpg"], genomes))
+            cpgs = list(pool.map(lambda g: run_eval(eros, g, seconds=CPG_CHECK_SECONDS)["cpg"], genomes))
         results = [dict(r, cpg=c) for r, c in zip(results, cpgs)]
     return [dict(sorted(r.items())) for r in results]  # eval's key order (best is written whole)
 
@@ -51,18 +51,18 @@ def main():
     p.add_argument("--seconds", type=float, default=9.0, help="episode length (s, default 9)")
     p.add_argument("--jobs", type=int, default=os.cpu_count(),
                    help="eros serve worker threads, and CPG checks at once (default: all cores)")
-    eroslib.add_eros_argument(p)
-    p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "landscape"),
+    add_eros_argument(p)
+    p.add_argument("--out", default=os.path.join(REPO, "results", "landscape"),
                    help="output path without extension: OUT.json, OUT.png (default results/landscape)")
     a = p.parse_args()
     if a.genomes < 1:
         p.error("--genomes must be at least 1")
-    eroslib.require_eros(a.eros, "landscape")
+    require_eros(a.eros, "landscape")
     rng = random.Random(a.seed)
     genomes = [[rng.uniform(a.h_min, a.h_max) for _ in range(7)] for _ in range(a.genomes)]
     try:
         results = evaluate(a.eros, genomes, a.seconds, a.jobs)
-    except (eroslib.ServerError, eroslib.EvalError) as e:
+    except (ServerError, EvalError) as e:
         sys.exit(f"landscape: {e}")
 
     n = len(results)

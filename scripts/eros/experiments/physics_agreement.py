@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """How well cheaper physics settings agree with the converged reference, on a fixed sample
 of genomes: the default genome, the five evolved bests of results/evolution_5seeds.json and
 random genomes drawn uniformly in [h_min, h_max]^7 (seeded), each a 9 s episode.
@@ -28,8 +27,9 @@ import random
 import statistics
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.checkout import REPO
+from eros.client import add_eros_argument, require_eros, Server
+from eros.paper import PAPER_BEST_GENOME
 
 WALK_M = 0.3  # a genome "walks" when it stays upright and goes at least this far
 
@@ -80,9 +80,9 @@ def refined(overrides):
 
 
 def sample(count, seed):
-    default = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]
+    default = list(PAPER_BEST_GENOME)
     genomes, names = [default], ["default"]
-    best_path = os.path.join(eroslib.REPO, "results", "evolution_5seeds.json")
+    best_path = os.path.join(REPO, "results", "evolution_5seeds.json")
     if os.path.exists(best_path):
         with open(best_path) as f:
             for run in json.load(f):
@@ -148,7 +148,7 @@ def row(name, m, default):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    eroslib.add_eros_argument(p)
+    add_eros_argument(p)
     p.add_argument("--genomes", type=int, default=40, help="sample size, the default and evolved bests included (default 40)")
     p.add_argument("--seed", type=int, default=7, help="of the random genomes (default 7)")
     p.add_argument("--threads", type=int, default=0, help="server threads (default: all cores)")
@@ -158,9 +158,9 @@ def main():
     p.add_argument("--reference", default=DEFAULT_REFERENCE, help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]] (default %(default)s; js: the joint-space solver)")
     p.add_argument("--candidates", default=DEFAULT_CANDIDATES,
                    help="STEP_MS:ITERATIONS[:si|js[:TOLERANCE_NS]],... (default %(default)s)")
-    p.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "physics"), help="output folder (default %(default)s)")
+    p.add_argument("--out", default=os.path.join(REPO, "results", "physics"), help="output folder (default %(default)s)")
     args = p.parse_args()
-    eroslib.require_eros(args.eros, "physics_agreement")
+    require_eros(args.eros, "physics_agreement")
     if args.genomes < 7:
         sys.exit("physics_agreement: --genomes must be at least 7")
     try:
@@ -176,7 +176,7 @@ def main():
     genomes, names = sample(args.genomes, args.seed)
     settings = [("reference " + ref_name, merge(base, ref)), ("refined (½ step, 2× iterations)", merge(base, refined(ref)))]
     settings += [(name, merge(base, c)) for name, c in candidates]
-    with eroslib.Server(args.eros, threads=args.threads) as server:
+    with Server(args.eros, threads=args.threads) as server:
         results = server.evaluate_many([(genomes, {"episode": s}) for _, s in settings])
     reference = results[0]
     lines = ["| setting | verdicts agree | upright | walk in both | distance within 10 % | largest distance difference | "

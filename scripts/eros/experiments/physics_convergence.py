@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Does a walk converge as the physics is refined? One genome (default: the default
 genome), 9 s episodes under SETTINGS (an `eros eval --settings` object, inline or @FILE),
 over a grid of physics steps and solver iterations, at ground friction 0.8, 1.0 and 1.2.
@@ -9,11 +8,10 @@ Prints a Markdown table: distance (m) and lateral drift, or the fall time, per c
 """
 import argparse
 import json
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, require_eros, Server
+from eros.paper import PAPER_BEST_GENOME
 
 DEFAULT_GRID = "8:30,8:100,5:50,4:50,4:100,2:10,2:60,2:120,1:60,1:120,1:240,0.5:240"
 
@@ -33,14 +31,14 @@ def cell(result):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    eroslib.add_eros_argument(p)
+    add_eros_argument(p)
     p.add_argument("--settings", default="{}", help="episode settings, JSON inline or @FILE (default: none)")
-    p.add_argument("--genome", default="1.546,1.230,1.901,1.676,2.158,1.390,1.120", help="S1..S7, comma-separated")
+    p.add_argument("--genome", default=",".join(f"{g:.3f}" for g in PAPER_BEST_GENOME), help="S1..S7, comma-separated")
     p.add_argument("--grid", default=DEFAULT_GRID, help="STEP_MS:ITERATIONS,... (default: %(default)s)")
     p.add_argument("--friction", default="0.8,1.0,1.2", help="ground friction values, comma-separated")
     p.add_argument("--threads", type=int, default=0, help="server threads (default: all cores)")
     args = p.parse_args()
-    eroslib.require_eros(args.eros, "physics_convergence")
+    require_eros(args.eros, "physics_convergence")
     try:
         base = load_settings(args.settings)
         genome = [float(g) for g in args.genome.split(",")]
@@ -54,7 +52,7 @@ def main():
             world = dict(base.get("world", {}), time_step_s=step_s, solver_iterations=iterations,
                          ground_friction=friction)
             episodes.append((genome, {"episode": dict(base, world=world)}))
-    with eroslib.Server(args.eros, threads=args.threads) as server:
+    with Server(args.eros, threads=args.threads) as server:
         results = server.evaluate_episodes(episodes)
     print("| step / iterations | " + " | ".join(f"friction {f:g}: m (drift)" for f in frictions) + " |")
     print("|---|" + "---|" * len(frictions))

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Runs design variants over a set of perturbed conditions and prints, per variant, how
 many episodes stayed upright and how far they walked. The episodes go through one
 `eros serve` (its thread pool, batches on several connections at once).
@@ -17,10 +16,10 @@ import os
 import random
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, EvalError, RequestError, require_eros, run_eval, Server, ServerError, six_decimals
+from eros.paper import PAPER_BEST_GENOME
 
-DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]  # eros eval's default genome
+DEFAULT_GENOME = PAPER_BEST_GENOME  # eros eval's default genome
 
 
 def conditions(genomes, seed, dt):
@@ -51,21 +50,21 @@ def run_all(eros, seconds, episodes, jobs):
     requests = []
     for overrides, genome in episodes:
         # As `eros eval --seconds S --settings OVERRIDES`: the overrides come after --seconds.
-        requests.append((eroslib.six_decimals(genome) if genome else DEFAULT_GENOME,
+        requests.append((six_decimals(genome) if genome else DEFAULT_GENOME,
                          {"episode": merge({"seconds": seconds}, overrides)}))
-    with eroslib.Server(eros, threads=jobs, connections=max(2, 2 * (jobs or os.cpu_count() or 1))) as server:
+    with Server(eros, threads=jobs, connections=max(2, 2 * (jobs or os.cpu_count() or 1))) as server:
         answers = server.evaluate_episodes(requests, errors="return")
     results = []
     for (overrides, genome), answer in zip(episodes, answers):
-        if isinstance(answer, eroslib.RequestError):
+        if isinstance(answer, RequestError):
             if answer.code == "unknown_field" and "'settings.episode'" in answer.message:
                 raise answer  # an eros without per-request episode settings
             # Refused: the cell shows what `eros eval` makes of this episode (its error, as it
             # always has; or its result, should eval take what the server refuses).
             try:
-                answer = eroslib.run_eval(eros, eroslib.six_decimals(genome) if genome else None, seconds=seconds,
+                answer = run_eval(eros, six_decimals(genome) if genome else None, seconds=seconds,
                                           settings=overrides)
-            except eroslib.EvalError as e:
+            except EvalError as e:
                 answer = {"error": e.stderr}
         results.append(answer)
     return results
@@ -74,14 +73,14 @@ def run_all(eros, seconds, episodes, jobs):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("variants", help="JSON file: {name: settings overrides}")
-    eroslib.add_eros_argument(p)
+    add_eros_argument(p)
     p.add_argument("--seconds", type=float, default=9, help="episode length (s, default 9)")
     p.add_argument("--jobs", type=int, default=os.cpu_count(), help="eros serve worker threads (default: all cores)")
     p.add_argument("--genomes", type=int, default=0, help="genomes around the default, as extra conditions (default 0)")
     p.add_argument("--seed", type=int, default=1, help="seed of those genomes (default 1)")
     p.add_argument("--dt", type=float, default=0.002, help="physics step (s, default 0.002)")
     a = p.parse_args()
-    eroslib.require_eros(a.eros, "robustness")
+    require_eros(a.eros, "robustness")
     with open(a.variants) as f:
         variants = json.load(f)
     conds = conditions(a.genomes, a.seed, a.dt)
@@ -89,7 +88,7 @@ def main():
     episodes = [(merge(overrides, cover), genome) for overrides in variants.values() for _, cover, genome in conds]
     try:
         results = dict(zip(keys, run_all(a.eros, a.seconds, episodes, a.jobs or 0)))
-    except eroslib.ServerError as e:
+    except ServerError as e:
         sys.exit(f"robustness: {e}")
     for name in variants:
         rows = [(c, results[(name, c)]) for c, _, _ in conds]

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The roughness each walker survives: upright episodes of 10 grounds per bump height.
 
 For every genome file and every bump height (terrain.roughness_m, 5 cm cells), the walker
@@ -20,9 +19,7 @@ import json
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import eroslib  # noqa: E402  the shared `eros eval` wrapper
+from eros.client import default_eros, EvalError, run_eval
 
 
 def fail(message, code=2):
@@ -38,7 +35,7 @@ def main():
     parser.add_argument("--seed-base", type=int, default=7000, help="the first terrain seed (default 7000)")
     parser.add_argument("--heights-mm", default="1,2,3,4,6,8,10", help="bump heights, mm (default 1,2,3,4,6,8,10)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    parser.add_argument("--eros", default=os.environ.get("EROS", os.path.join(HERE, "..", "build", "eros")))
+    parser.add_argument("--eros", default=default_eros())
     parser.add_argument("--out", help="also write the table to this Markdown file")
     a = parser.parse_args()
     try:
@@ -71,8 +68,8 @@ def main():
                                                                "seed": a.seed_base + s})
                     jobs.append(settings)
             try:
-                results = list(pool.map(lambda s: eroslib.run_eval(a.eros, genome, settings=s), jobs))
-            except eroslib.EvalError as e:
+                results = list(pool.map(lambda s: run_eval(a.eros, genome, settings=s), jobs))
+            except EvalError as e:
                 fail(f"{name}: eros eval failed: {e}", 1)
             flat, rough = results[0], results[1:]
             upright = [sum(not r["fell"] for r in rough[i * a.grounds:(i + 1) * a.grounds]) for i in range(len(heights))]

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The with/without-SLS experiment (the paper's Figs. 9-11), reproducible from one command.
 
 For every seed and push level, the same evolved genome walks 9 s in three arms that meet
@@ -23,10 +22,12 @@ import statistics
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.checkout import REPO
+from eros.client import add_eros_argument, EvalError, require_eros, run_eval, Server, ServerError
+from eros.io import trace as trace_io
+from eros.plots.mpl import pyplot
 
-plt = eroslib.pyplot()
+plt = pyplot()
 
 # The disturbances, fixed before any SLS result was seen except the push-level calibration
 # of docs/sls.md (levels chosen so that the off arm ranges from no falls to most falling).
@@ -55,7 +56,7 @@ def default_genome(evolution_path):
     with open(evolution_path) as f:
         runs = json.load(f)
     best = min(runs, key=lambda r: r["best_fitness"]["total"])
-    name = os.path.relpath(evolution_path, eroslib.REPO)
+    name = os.path.relpath(evolution_path, REPO)
     return best["best_genome"], f"{name}: best of seed {best['seed']}"
 
 
@@ -69,13 +70,13 @@ def settings_for(seed, force_n, sls):
 def run_episodes(eros, genome, settings, jobs):
     """The flat result of GENOME under each of SETTINGS (eval --settings overrides), through eros serve."""
     threads = jobs or os.cpu_count() or 1
-    with eroslib.Server(eros, threads=threads, connections=2 * threads) as server:
+    with Server(eros, threads=threads, connections=2 * threads) as server:
         return [flatten(r) for r in server.evaluate_episodes([(genome, {"episode": s}) for s in settings])]
 
 
 def run_traced(eros, genome, settings, trace):
     """One episode through `eros eval --trace TRACE` (the server does not trace)."""
-    return flatten(eroslib.run_eval(eros, genome, settings=settings, trace=trace))
+    return flatten(run_eval(eros, genome, settings=settings, trace=trace))
 
 
 def flatten(result):
@@ -98,7 +99,7 @@ def summarise(rows):
 
 
 def read_trace(path):
-    return eroslib.read_trace(path)[1]  # the ticks
+    return trace_io.read_trace(path)[1]  # the ticks
 
 
 def figure_pair(traces, series, ylabels, title, path):
@@ -166,20 +167,20 @@ def markdown(summary):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    eroslib.add_eros_argument(parser)
+    add_eros_argument(parser)
     parser.add_argument("--genome", help="S1..S7, comma-separated (default: the best of --evolution)")
-    parser.add_argument("--evolution", default=os.path.join(eroslib.REPO, "results", "evolution_5seeds.json"),
+    parser.add_argument("--evolution", default=os.path.join(REPO, "results", "evolution_5seeds.json"),
                         help="evolution summary (scripts/evolution_summary.py --json) whose best genome walks "
                              "(default results/evolution_5seeds.json)")
     parser.add_argument("--seeds", type=int, default=20, help="disturbance seeds 0..N-1 (at least 10; default 20)")
-    parser.add_argument("--out", default=os.path.join(eroslib.REPO, "results", "sls"),
+    parser.add_argument("--out", default=os.path.join(REPO, "results", "sls"),
                         help="output folder (default results/sls)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="eros serve worker threads (default: all cores)")
     args = parser.parse_args()
     if args.seeds < 2:
         sys.exit("--seeds must be at least 2 (the issue asks for at least 10)")
-    eroslib.require_eros(args.eros, "sls_experiment")
+    require_eros(args.eros, "sls_experiment")
     if args.genome:
         genome, source = [float(g) for g in args.genome.split(",")], "--genome"
         if len(genome) != 7:
@@ -195,7 +196,7 @@ def main():
     print(f"sls_experiment: {len(jobs)} episodes through eros serve on {args.jobs} threads", file=sys.stderr)
     try:
         results = run_episodes(args.eros, genome, [job[3] for job in jobs], args.jobs)
-    except eroslib.ServerError as e:
+    except ServerError as e:
         sys.exit(f"sls_experiment: {e}")
     rows = {}
     for (force, arm, seed, _), result in zip(jobs, results):
@@ -228,7 +229,7 @@ def main():
             path = os.path.join(tmp, f"{arm}.jsonl")
             try:
                 run_traced(args.eros, genome, settings_for(0, VARIANT_FORCE_N, ARMS[arm]), path)
-            except eroslib.EvalError as e:
+            except EvalError as e:
                 sys.exit(f"sls_experiment: {e}")
             traces[arm] = read_trace(path)
     start_x = {arm: ticks[0]["torso_position_m"][0] for arm, ticks in traces.items()}

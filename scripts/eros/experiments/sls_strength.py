@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Choose the SLS's feedback strength on development seeds (docs/sls.md, "Its strength").
 
 Every candidate scales the Eq. (11) gains (or the normalisation scales) of the SLS and walks
@@ -20,10 +19,9 @@ import os
 import statistics
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import eroslib  # noqa: E402  the shared `eros eval` wrapper
-import sls_experiment  # noqa: E402  the experiment's disturbances and genome choice
+from eros.checkout import REPO
+from eros.client import default_eros, EvalError, run_eval
+from eros.experiments import sls_experiment  # the experiment's disturbances and genome choice
 
 EARLIER_GAINS = {"pitch_tilt_gain_rad": -0.05, "roll_tilt_gain_rad": 0.05, "pitch_rate_gain_rad": -0.03,
                  "roll_rate_gain_rad": 0.03, "sole_gain_rad": 0.02}  # chosen on the earlier physics
@@ -53,9 +51,9 @@ CANDIDATES = [
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0], epilog=__doc__.split("\n", 1)[1],
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--eros", default=os.environ.get("EROS", os.path.join(HERE, "..", "build", "eros")))
+    parser.add_argument("--eros", default=default_eros())
     parser.add_argument("--genome", help="S1..S7, comma-separated (default: the best of --evolution)")
-    parser.add_argument("--evolution", default=os.path.join(HERE, "..", "results", "evolution_5seeds.json"))
+    parser.add_argument("--evolution", default=os.path.join(REPO, "results", "evolution_5seeds.json"))
     parser.add_argument("--seeds", type=int, default=20, help="development seeds (default 20)")
     parser.add_argument("--seed-base", type=int, default=1000, help="the first development seed (default 1000)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
@@ -84,8 +82,8 @@ def main():
                     settings["sls"] = dict(sls, enabled=True) if sls is not None else {"enabled": False}
                     jobs.append(settings)
             try:
-                results = list(pool.map(lambda s: eroslib.run_eval(a.eros, genome, settings=s), jobs))
-            except eroslib.EvalError as e:
+                results = list(pool.map(lambda s: run_eval(a.eros, genome, settings=s), jobs))
+            except EvalError as e:
                 print(f"sls_strength: eros eval failed: {e}", file=sys.stderr)
                 sys.exit(1)
             mean = lambda key: statistics.mean(r["oscillation"][key] for r in results)

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Parameter sweeps through `eros evolve`: a grid (or a list) of settings, one evolution
 per point, the cores used without oversubscribing them, resumable.
 
@@ -38,10 +37,11 @@ import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, require_eros
+from eros.io import read_json_lines
+from eros.plots.mpl import pyplot
 
-plt = eroslib.pyplot()
+plt = pyplot()
 
 
 def fail(message):
@@ -102,7 +102,7 @@ def read_events(path):
     if not os.path.exists(path):
         return []
     try:
-        return eroslib.read_json_lines(path, growing=True)  # a line cut by a kill: the checkpoint knows where to resume
+        return read_json_lines(path, growing=True)  # a line cut by a kill: the checkpoint knows where to resume
     except ValueError as e:
         fail(str(e))
 
@@ -272,7 +272,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("spec", help="the sweep (JSON, see above)")
     parser.add_argument("--out", help="output folder (resumable)")
-    eroslib.add_eros_argument(parser)
+    add_eros_argument(parser)
     parser.add_argument("--jobs", type=int, default=0, help="evolutions at once (default: cores / threads_per_point)")
     parser.add_argument("--count", action="store_true", help="print the number of points and exit")
     parser.add_argument("--point", type=int, help="run point K only (0-based), without the summary")
@@ -297,7 +297,7 @@ def main():
     if args.point is not None and not 0 <= args.point < len(points_of(spec)):
         fail(f"--point {args.point}: the sweep has points 0 to {len(points_of(spec)) - 1}")
     if not args.summary_only:
-        eroslib.require_eros(args.eros, "sweep")
+        require_eros(args.eros, "sweep")
     threads = spec.get("threads_per_point", 1)
     jobs = args.jobs or max(1, (os.cpu_count() or 1) // threads)
     points_dir = os.path.join(args.out, "points")

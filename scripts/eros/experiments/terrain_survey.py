@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """How a genome walks on uneven ground: for each roughness and each slope, the episodes on
 --seeds different grounds (terrain.seed 1..N), how many stayed upright, and their mean
 distance and fitness. The episodes go through one `eros serve` (its thread pool).
@@ -11,14 +10,13 @@ Prints a Markdown table (one row per roughness and slope); --json writes every e
 result beside it. Standard library only."""
 import argparse
 import json
-import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.client import add_eros_argument, RequestError, require_eros, Server, ServerError
+from eros.paper import PAPER_BEST_GENOME
 
-DEFAULT_GENOME = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]  # eros eval's default genome
+DEFAULT_GENOME = PAPER_BEST_GENOME  # eros eval's default genome
 
 
 def numbers(text, what):
@@ -30,7 +28,7 @@ def numbers(text, what):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    eroslib.add_eros_argument(p)
+    add_eros_argument(p)
     p.add_argument("--genome", help="S1,...,S7 (default: eros eval's default genome)")
     p.add_argument("--seconds", type=float, default=9.0, help="episode length (s, default 9)")
     p.add_argument("--roughness", default="0,0.001,0.002,0.003,0.005", help="terrain.roughness_m values (m)")
@@ -41,7 +39,7 @@ def main():
     p.add_argument("--jobs", type=int, default=0, help="eros serve worker threads (default: all cores)")
     p.add_argument("--json", help="write every episode's result to this file")
     a = p.parse_args()
-    eroslib.require_eros(a.eros, "terrain_survey")
+    require_eros(a.eros, "terrain_survey")
     genome = numbers(a.genome, "--genome") if a.genome else DEFAULT_GENOME
     if len(genome) != 7:
         sys.exit(f"terrain_survey: --genome needs 7 genes, got {len(genome)}")
@@ -62,14 +60,14 @@ def main():
             settings = dict(extra, seconds=a.seconds, terrain=dict(extra.get("terrain", {}), **terrain))
             episodes.append(((roughness, slope, seed), settings))
     try:
-        with eroslib.Server(a.eros, threads=a.jobs, connections=2) as server:
+        with Server(a.eros, threads=a.jobs, connections=2) as server:
             answers = server.evaluate_episodes([(genome, {"episode": s}) for _, s in episodes], errors="return")
-    except eroslib.ServerError as e:
+    except ServerError as e:
         sys.exit(f"terrain_survey: {e}")
     by_cell = {}
     records = []
     for (key, settings), answer in zip(episodes, answers):
-        if isinstance(answer, eroslib.RequestError):
+        if isinstance(answer, RequestError):
             sys.exit(f"terrain_survey: eros refused {json.dumps(settings['terrain'])}: {answer.message}")
         by_cell.setdefault(key[:2], []).append(answer)
         records.append({"roughness_m": key[0], "slope_deg": key[1], "seed": key[2], "result": answer})

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Pictures of one episode from an `eros eval --trace` file, in the style of the paper's
 figures. Writes into DIR:
   joints.png    joint angles of both legs: hip pitch, knee, ankle pitch, hip roll, ankle roll
@@ -11,12 +10,11 @@ figures. Writes into DIR:
 """
 import argparse
 import os
-import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import read_trace
+from eros.plots.mpl import pyplot
 
-plt = eroslib.pyplot()
+plt = pyplot()
 
 LEG_JOINTS = [("hip_pitch", "hip pitch (hip-x)"), ("knee", "knee"), ("ankle_pitch", "ankle pitch (ankle-x)"),
               ("hip_roll", "hip roll (hip-y)"), ("ankle_roll", "ankle roll (ankle-y)")]
@@ -26,7 +24,7 @@ BONES = [("pelvis", "{s}_hip"), ("{s}_hip", "{s}_knee"), ("{s}_knee", "{s}_ankle
 
 
 def read(path):
-    header, ticks, _ = eroslib.read_trace(path)
+    header, ticks, _ = read_trace(path)
     return header, ticks
 
 

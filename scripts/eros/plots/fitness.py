@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Fig. 8 from `eros evolve` events: the best individual's total fitness per generation
 with its stability part (ε1·σ̄_pitch + ε2·σ̄_roll) and speed part (ε3·v̄′), and the
 population's mean fitness (what the population learned, not only its best), for one run, or
@@ -15,10 +14,10 @@ import os
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import fig8_parts, fitness_weights, read_json_lines, run_genes
+from eros.plots.mpl import pyplot
 
-plt = eroslib.pyplot()
+plt = pyplot()
 
 
 def read_runs(paths):
@@ -27,7 +26,7 @@ def read_runs(paths):
     runs = {}
     for path in paths:
         try:
-            events = eroslib.read_json_lines(path, growing=True)  # a line still being written is left out
+            events = read_json_lines(path, growing=True)  # a line still being written is left out
         except OSError as e:
             sys.exit(f"plot_fitness: cannot read {path}: {e.strerror}")
         except ValueError as e:
@@ -35,7 +34,7 @@ def read_runs(paths):
         for event in events:
             key = (path, event.get("run_id", 0))
             if event.get("event") == "run":
-                runs[key] = {"eps": eroslib.fitness_weights(event), "genes": eroslib.run_genes(event),
+                runs[key] = {"eps": fitness_weights(event), "genes": run_genes(event),
                              "generations": {}}
             elif event.get("event") == "generation" and key in runs:
                 runs[key]["generations"][event["generation"]] = event
@@ -46,7 +45,7 @@ def parts(run):
     gens = sorted(run["generations"])
     best = [run["generations"][g]["best_fitness"] for g in gens]
     total = [b["total"] for b in best]
-    stability, speed = zip(*(eroslib.fig8_parts(run["eps"], b) for b in best))
+    stability, speed = zip(*(fig8_parts(run["eps"], b) for b in best))
     population_mean = [run["generations"][g]["mean_fitness"] for g in gens]
     return gens, total, stability, speed, population_mean
 

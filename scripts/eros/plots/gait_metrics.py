@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Gait measures from an `eros eval --trace` file, after the start-up (default t >= 4 s):
 per foot the share of ticks in stance (sole force > 3 N), how fast the stance foot moves
 over the ground (slip), and the swing foot's clearance; the double-support share; and
@@ -8,11 +7,9 @@ the forward speed per second.
 """
 import argparse
 import json
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import read_trace
 
 
 def main():
@@ -20,7 +17,7 @@ def main():
     p.add_argument("trace", help="`eros eval --trace` file")
     p.add_argument("--from", dest="t0", type=float, default=4.0, help="measure from this time on (s, default 4)")
     a = p.parse_args()
-    header, ticks, _ = eroslib.read_trace(a.trace)
+    header, ticks, _ = read_trace(a.trace)
     if len(ticks) < 2:
         sys.exit(f"gait_metrics: {a.trace}: fewer than two ticks")
     index = {name: i for i, name in enumerate(header["key_points"])}

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Two algorithms on the same problem, run by run: for each seed, the best fitness over
 evaluations of each events file, the final best of the first (the reference, e.g. the
 SSGA), and how many evaluations the second (e.g. CMA-ES) needed to reach it. Prints a
@@ -12,18 +11,17 @@ Runs are paired by their index (run r of both files; use the same --seed and --r
 """
 import argparse
 import json
-import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import read_json_lines
+from eros.plots.mpl import pyplot
 
 
 def curves(path):
     """{run_id: [(evaluations, best so far)]}, from the generation events."""
     try:
-        events = eroslib.read_json_lines(path, growing=True)
+        events = read_json_lines(path, growing=True)
     except (OSError, ValueError) as e:
         sys.exit(f"algorithm_race: {path}: {e}")
     runs = {}
@@ -80,7 +78,7 @@ def main():
     if a.json:
         with open(a.json, "w") as f:
             json.dump(rows, f, indent=1)
-    plt = eroslib.pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     for runs, name, colour in ((ref, r, "tab:blue"), (other, c, "tab:red")):
         for k, run_id in enumerate(sorted(runs)):

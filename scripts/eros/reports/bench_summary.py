@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Medians over runs of `eros bench` JSON lines, per Bullet precision; and the
 float/double ratio of each run pair (runs alternate double, float). Prints a Markdown
 table (scripts/bench.sh writes the runs and calls this).
@@ -6,16 +5,15 @@ table (scripts/bench.sh writes the runs and calls this).
     /usr/bin/python3 scripts/bench_summary.py RUNS.jsonl
 """
 import argparse
-import os
 import statistics
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import read_json_lines
 
 
-def main(path):
-    runs = eroslib.read_json_lines(path)
+def summarise(path):
+    """Prints the table of the runs in PATH."""
+    runs = read_json_lines(path)
     if not runs:
         sys.exit(f"bench_summary: {path} has no runs")
     by_precision = {}
@@ -42,7 +40,11 @@ def main(path):
         print(f"| {key} | " + " | ".join(f"{medians[p]:.1f}" for p in precisions) + f" | {ratio} |")
 
 
-if __name__ == "__main__":
+def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("runs", help="`eros bench` output, one JSON line per run (e.g. results/bench-precision.jsonl)")
-    main(parser.parse_args().runs)
+    summarise(parser.parse_args().runs)
+
+
+if __name__ == "__main__":
+    main()

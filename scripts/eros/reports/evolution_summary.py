@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Summary of an `eros evolve` events file (one or more runs): per run the seed, the best
 individual's genome and walk (distance in the episode, fell, lateral drift, from its own
 evaluation event), the total fitness at generation 0 and at the end, and the generation by
@@ -9,11 +8,9 @@ Markdown table.
 """
 import argparse
 import json
-import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import read_json_lines, run_genes
 
 
 def main():
@@ -23,7 +20,7 @@ def main():
     a = p.parse_args()
     runs = {}
     try:
-        events = eroslib.read_json_lines(a.events, growing=True)
+        events = read_json_lines(a.events, growing=True)
     except (OSError, ValueError) as e:
         sys.exit(f"evolution_summary: {e}")
     for e in events:
@@ -31,7 +28,7 @@ def main():
         if e["event"] == "run":
             r["seed"] = e["seed"]
             r["seconds"] = e.get("settings", {}).get("episode", {}).get("seconds")
-            r["genes"] = [name for name, _, _ in eroslib.run_genes(e)]
+            r["genes"] = [name for name, _, _ in run_genes(e)]
         elif e["event"] == "evaluation":
             r["evaluations"][e["index"]] = e
         elif e["event"] == "generation":

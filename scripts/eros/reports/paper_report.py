@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """results/REPORT.md: each claim of the paper's experiments (Sect. 5, Figs. 8-13), our figure,
 our numbers over seeds, and whether we agree, with the reason where not. Every number is
 computed here from the files the experiments wrote (scripts/reproduce_paper.sh runs them all
@@ -20,10 +19,9 @@ import statistics
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eroslib  # noqa: E402
+from eros.io import fig8_parts, fitness_weights, read_json_lines, read_trace
+from eros.paper import PAPER_BEST_GENOME
 
-PAPER_BEST = [1.546, 1.230, 1.901, 1.676, 2.158, 1.390, 1.120]
 # Fig. 12's joint pairs: (paper's name, Table 1 index right, left, the phase the paper gives).
 FIG12_PAIRS = [("hip-x", 1, 3, 180), ("knee", 2, 4, 180), ("ankle-x", 7, 8, 180),
                ("hip-y", 5, 6, 0), ("ankle-y", 9, 10, 0)]
@@ -38,7 +36,7 @@ def fail(message):
 def read_runs(path):
     """{run_id: {"run": run event, "generations": [generation events], "evaluations": {index: event}}}."""
     try:
-        events = eroslib.read_json_lines(path)
+        events = read_json_lines(path)
     except (OSError, ValueError) as e:
         fail(f"{path}: {e}")
     runs = {}
@@ -75,8 +73,8 @@ def fig8(runs):
         g = [e["generation"] for e in gens]
         total = [e["best_fitness"]["total"] for e in gens]
         mean = [e["mean_fitness"] for e in gens]
-        weights = eroslib.fitness_weights(r["run"])
-        stab, speed = zip(*(eroslib.fig8_parts(weights, e["best_fitness"]) for e in gens))
+        weights = fitness_weights(r["run"])
+        stab, speed = zip(*(fig8_parts(weights, e["best_fitness"]) for e in gens))
         best = r["evaluations"][gens[-1]["best_id"]]
         at_early = [e for e in gens if e["generation"] <= EARLY_GENERATION][-1]
         early_best = r["evaluations"].get(at_early["best_id"])
@@ -100,7 +98,7 @@ def phase_deg(a, b, dt):
 
 
 def fig12(trace_path, t0=4.0):
-    header, ticks, result = eroslib.read_trace(trace_path)
+    header, ticks, result = read_trace(trace_path)
     late = [k for k in ticks if k["t"] >= t0]
     if len(late) < 100:
         fail(f"{trace_path}: fewer than 100 ticks after {t0} s")
@@ -216,7 +214,7 @@ def report(args):
       f"distance in {near}/{len(d_early)} runs | {verdict(near == len(d_early))} |")
 
     # Claim 4: the paper's best individual walks.
-    w(f"| 4 | the best individual S1–S7 = {', '.join(f'{g:.3f}' for g in PAPER_BEST)} is the robot's walk | "
+    w(f"| 4 | the best individual S1–S7 = {', '.join(f'{g:.3f}' for g in PAPER_BEST_GENOME)} is the robot's walk | "
       "[default_walk/strip.png](default_walk/strip.png), [walk.gif](default_walk/walk.gif) | "
       f"walks {walk['distance_m']:.2f} m in {walk['sim_seconds']:g} s, "
       f"{'falls' if walk['fell'] else 'upright'}, drift {walk['lateral_drift_m']:+.2f} m, fitness "

@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """The 3D replay of one walk: an `eros eval --trace` file as one self-contained HTML page
 (three.js from Debian's libjs-three, the viewer and the walk inline; it works offline).
 Open it in a browser: the robot's collision shapes walk over the ground (or the trace's
@@ -15,8 +14,10 @@ import argparse
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import viewerlib  # noqa: E402
+from eros.viewer.assets import three_paths
+from eros.viewer.errors import ViewerError
+from eros.viewer.page import replay_page, write_atomic
+from eros.viewer.replay_data import load_trace, replay_data
 
 
 def main():
@@ -30,13 +31,13 @@ def main():
     if not (0 < a.fps <= 1000):
         sys.exit(f"replay: --fps {a.fps:g}: give frames per second in (0, 1000]")
     try:
-        viewerlib.three_paths()  # before the slow part
-        header, ticks, result = viewerlib.load_trace(a.trace)
+        three_paths()  # before the slow part
+        header, ticks, result = load_trace(a.trace)
         title = a.title or f"eros replay: {os.path.basename(a.trace)}"
-        data = viewerlib.replay_data(header, ticks, result, fps=a.fps, title=title, source=os.path.basename(a.trace))
-        page = viewerlib.replay_page(data, title)
-        viewerlib.write_atomic(a.out, page)
-    except viewerlib.ViewerError as e:
+        data = replay_data(header, ticks, result, fps=a.fps, title=title, source=os.path.basename(a.trace))
+        page = replay_page(data, title)
+        write_atomic(a.out, page)
+    except ViewerError as e:
         sys.exit(f"replay: {e}")
     except ValueError as e:  # a NaN or infinity in the trace's header or result
         sys.exit(f"replay: {a.trace}: a NaN or infinite number in its header or result line ({e})")

@@ -1,0 +1,22 @@
+"""Reading JSON-lines files (events, traces, benchmark lines), also while eros is still
+writing them: a growing file's unfinished last line is left out."""
+import json
+
+
+def read_json_lines(path, growing=False):
+    """The JSON objects of a JSON-lines file, one per line; blank lines are skipped. A line
+    that is not JSON raises ValueError (path:line), except, with growing=True, the last
+    line: one the writer has not finished yet is left out."""
+    with open(path, encoding="utf-8") as f:
+        lines = f.readlines()
+    out = []
+    for number, line in enumerate(lines, 1):
+        if not line.strip():
+            continue
+        try:
+            out.append(json.loads(line))
+        except json.JSONDecodeError as e:
+            if growing and number == len(lines):
+                break  # still being written
+            raise ValueError(f"{path}:{number} is not a JSON line: {e}") from None
+    return out
