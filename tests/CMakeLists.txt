@@ -16,6 +16,7 @@ add_executable(eros_tests
   ga/cmaes_test.cpp
   evaluator/episode/problem_test.cpp
   evaluator/episode/genome_settings_test.cpp
+  evaluator/episode/episode_settings_test.cpp
   evaluator/episode/fitness_test.cpp
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp

@@ -4,7 +4,7 @@
 // cheapest setting that agrees with the converged reference on the 40-genome sample
 // (results/physics/agreement.md); torsional ground friction for the soles' point contacts.
 
-#include "engine/world.hpp"
+#include "engine/world_settings.hpp"
 
 namespace eros::evaluator {
 

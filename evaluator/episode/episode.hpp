@@ -19,36 +19,15 @@
 #include <vector>
 
 #include "engine/world.hpp"
-#include "evaluator/episode/default_physics.hpp"
 #include "evaluator/episode/disturbance.hpp"
-#include "evaluator/episode/fall.hpp"
+#include "evaluator/episode/episode_settings.hpp"
 #include "evaluator/episode/fall_analysis.hpp"
-#include "evaluator/episode/fitness.hpp"
-#include "evaluator/episode/problem.hpp"
 #include "evaluator/episode/stability_learning.hpp"
 #include "robot_model/cpg/cpg_analysis.hpp"
 #include "robot_model/cpg/walking_controller.hpp"
 #include "robot_model/robot.hpp"
 
 namespace eros::evaluator {
-
-struct EpisodeSettings {
-  double seconds = 9.0;  ///< the paper's episode length (s)
-  engine::WorldSettings world = default_world();  ///< default_physics.hpp
-  engine::TerrainSettings terrain;    ///< the ground (flat by default; engine/terrain.hpp)
-  robot_model::ServoSettings servos;
-  cpg::WalkingDesign walking;
-  cpg::BalanceFeedback feedback;      ///< balance pathways around the walk (off by default)
-  FitnessSettings fitness;
-  FallCriteria fall;
-  GeneRange genes;                    ///< the walking problem's range (problem.hpp)
-  StabilitySettings sls;              ///< the stability learning system (off by default)
-  DisturbanceSettings disturbance;    ///< pushes and sensor noise (none by default)
-  int physics_steps_per_control_tick = 1;  ///< the CPG and controller run every this many physics steps
-  double runaway_speed_mps = 50;  ///< a torso faster than this means the simulation diverged
-};
-
-std::string validate(const EpisodeSettings& settings);
 
 /// How much the torso rocks: RMS over the episode's ticks (until a fall), true sensor values.
 struct Oscillation {

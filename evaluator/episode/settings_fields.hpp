@@ -11,7 +11,7 @@
 //   visit.inline_fields(sub) a nested struct whose fields sit beside the parent's.
 // Only the top level of an EpisodeSettings has sections ("world.time_step_s").
 
-#include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/episode_settings.hpp"
 
 namespace eros::evaluator {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/episode_settings.hpp"
 
 namespace eros::evaluator {
 
