@@ -117,6 +117,13 @@ if(EROS_PYTHON)
   add_test(NAME slurm_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/slurm_check.py $<TARGET_FILE:eros>)
   set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
+  # The Python package installed offline into a fresh venv in the build tree (pip --no-index
+  # --no-build-isolation): every console command answers --help, eros-replay and
+  # eros-plot-episode write what scripts/replay.py and plot_episode.py write.
+  add_test(NAME python_package_venv
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/venv_check.py $<TARGET_FILE:eros>
+                   ${CMAKE_CURRENT_BINARY_DIR}/python_package_venv)
+  set_tests_properties(python_package_venv PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77)
   set_tests_properties(client_check scripts_check PROPERTIES LABELS "e2e;slow")
   # The 3D replay page and the live dashboard in headless Chromium over WebDriver (software
   # WebGL); skipped without chromium, chromedriver or Pillow. Its own deadline is 240 s.

@@ -46,7 +46,8 @@ def long_files():
     """Python files over MAX_LINES lines, in scripts/ and tests/scripts/."""
     problems = []
     for top in ("scripts", os.path.join("tests", "scripts")):
-        for folder, _, names in os.walk(os.path.join(ROOT, top)):
+        for folder, subfolders, names in os.walk(os.path.join(ROOT, top)):
+            subfolders[:] = [d for d in subfolders if d != "build" and not d.endswith(".egg-info")]  # pip's leftovers
             for name in sorted(n for n in names if n.endswith(".py")):
                 path = os.path.join(folder, name)
                 with open(path, encoding="utf-8") as f:
