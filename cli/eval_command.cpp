@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,11 +7,11 @@
 
 #include "cli/common.hpp"
 #include "cli/genome_source.hpp"
-#include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/evaluate.hpp"
 #include "evaluator/episode/genome_settings.hpp"
 #include "evaluator/episode/result_json.hpp"
-#include "evaluator/episode/trace.hpp"
 #include "evaluator/episode/settings_json.hpp"
+#include "evaluator/episode/trace.hpp"
 
 namespace eros::cli {
 namespace {
@@ -108,48 +107,49 @@ int eval_command(int argc, char** argv) {
     if (const std::string why = problem.check(genome); !why.empty())
       throw UsageError("--genome: " + why);
   }
-  const evaluator::EpisodeSettings genome_settings = evaluator::settings_for(settings, genome);
-  if (const std::string why = evaluator::validate(genome_settings); !why.empty()) throw UsageError(why);
-  const evaluator::EpisodeModel episode(model, genome_settings);
+  // Checked here so that a bad setting of an extra gene is a usage error, not an invalid result.
+  if (const std::string why = evaluator::validate(evaluator::settings_for(settings, genome)); !why.empty())
+    throw UsageError(why);
 
+  const auto fields_of = [](const evaluator::GenomeEvaluation& evaluation) {
+    nlohmann::json fields = evaluator::result_fields(evaluation.result);
+    fields["cpg"] = evaluation.cpg ? evaluator::cpg_fields(*evaluation.cpg) : nlohmann::json(nullptr);
+    return fields;
+  };
   std::ofstream trace_file;
   std::optional<evaluator::TraceWriter> trace_writer;
-  evaluator::TraceSink trace;
+  evaluator::EvaluationHooks hooks;
+  hooks.check_cpg = true;
   if (args.count("trace")) {
     const std::string path = string_option(args, "trace");
     trace_file.open(path);
     if (!trace_file) throw UsageError("--trace: cannot write '" + path + "'");
-    trace_writer.emplace(trace_file, episode);
-    trace = [&](const evaluator::EpisodeData& data) { trace_writer->tick(data); };
+    hooks.trace = [&](const evaluator::EpisodeModel& episode) -> evaluator::TraceSink {
+      trace_writer.emplace(trace_file, episode);
+      return [&](const evaluator::EpisodeData& data) { trace_writer->tick(data); };
+    };
+    // The result without the wall time: a trace stays reproducible.
+    hooks.finished = [&](const evaluator::EpisodeModel&, const evaluator::GenomeEvaluation& evaluation) {
+      if (trace_writer) trace_writer->finish(fields_of(evaluation));
+    };
   }
 
   // A failed trace write leaves only complete lines behind: a regular file is cut back to the
   // last line written in full.
-  const auto trace_failed = [&](const evaluator::TraceWriteFailed& e) {
+  evaluator::GenomeEvaluation evaluation;
+  try {
+    evaluation = evaluator::evaluate_genome(model, settings, genome, hooks);
+  } catch (const evaluator::TraceWriteFailed& e) {
     const std::string path = string_option(args, "trace");
     std::error_code error;
-    if (std::filesystem::is_regular_file(path, error)) std::filesystem::resize_file(path, trace_writer->complete_bytes(), error);
-    return std::runtime_error("--trace '" + path + "': " + e.what() + "; the file holds the " +
-                              std::to_string(trace_writer->complete_lines()) + " lines before it");
-  };
-  const auto start = std::chrono::steady_clock::now();
-  evaluator::EpisodeResult r;
-  try {
-    r = evaluator::run_episode(episode, genome, trace);
-  } catch (const evaluator::TraceWriteFailed& e) {
-    throw trace_failed(e);
+    const std::uint64_t bytes = trace_writer ? trace_writer->complete_bytes() : 0;  // none: its header failed
+    const long lines = trace_writer ? trace_writer->complete_lines() : 0;
+    if (std::filesystem::is_regular_file(path, error)) std::filesystem::resize_file(path, bytes, error);
+    throw std::runtime_error("--trace '" + path + "': " + e.what() + "; the file holds the " + std::to_string(lines) +
+                             " lines before it");
   }
-  const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  nlohmann::json out = evaluator::result_fields(r);
-  out["cpg"] = evaluator::cpg_fields(evaluator::check_cpg(episode, genome));
-  if (trace_writer) {
-    try {
-      trace_writer->finish(out);  // the result without the wall time: a trace stays reproducible
-    } catch (const evaluator::TraceWriteFailed& e) {
-      throw trace_failed(e);
-    }
-  }
-  out["wall_ms"] = wall_ms;
+  nlohmann::json out = fields_of(evaluation);
+  out["wall_ms"] = evaluation.wall_ms;
   print_json_line(out);
   return 0;
 }

@@ -17,6 +17,7 @@ add_executable(eros_tests
   evaluator/episode/problem_test.cpp
   evaluator/episode/genome_settings_test.cpp
   evaluator/episode/episode_settings_test.cpp
+  evaluator/episode/evaluate_test.cpp
   evaluator/episode/fitness_test.cpp
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp
@@ -117,6 +118,15 @@ if(EROS_PYTHON)
   add_test(NAME slurm_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/slurm_check.py $<TARGET_FILE:eros>)
   set_tests_properties(slurm_check PROPERTIES LABELS "e2e;slow" SKIP_RETURN_CODE 77 TIMEOUT 1200 RUN_SERIAL TRUE)
   add_test(NAME scripts_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/scripts_check.py)
+  # eros inside DEAP (toolbox.map: a population per request) and Optuna (ask/tell, a batch of
+  # trials per request); each exits 1 unless its scores equal `eros eval`'s, 77 without the module.
+  add_test(NAME deap_example
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/examples/deap_ga.py --eros $<TARGET_FILE:eros>
+                   --population 8 --generations 3 --seconds 2 --threads 2)
+  add_test(NAME optuna_example
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/examples/optuna_ask_tell.py --eros $<TARGET_FILE:eros>
+                   --rounds 3 --batch 6 --seconds 2 --threads 2)
+  set_tests_properties(deap_example optuna_example PROPERTIES LABELS e2e SKIP_RETURN_CODE 77)
   # The Python package installed offline into a fresh venv in the build tree (pip --no-index
   # --no-build-isolation): every console command answers --help, eros-replay and
   # eros-plot-episode write what scripts/replay.py and plot_episode.py write.

@@ -1,10 +1,9 @@
 #include "evaluator/pool/pool.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <exception>
 
-#include "evaluator/episode/genome_settings.hpp"
+#include "evaluator/episode/evaluate.hpp"
 
 namespace eros::evaluator {
 
@@ -33,32 +32,13 @@ EvaluationPool::~EvaluationPool() {
 }
 
 EvaluationOutcome EvaluationPool::evaluate_one(const robot_model::RobotModel& model, const EvaluationJob& job) {
+  EvaluationHooks hooks;
+  hooks.check_cpg = job.check_cpg;
+  GenomeEvaluation evaluation = evaluate_genome(model, *job.settings, job.genome, hooks);
   EvaluationOutcome out;
-  const auto start = std::chrono::steady_clock::now();
-  const EpisodeSettings& settings = *job.settings;
-  std::optional<EpisodeModel> episode;
-  try {
-    episode.emplace(model, settings_for(settings, job.genome));  // its extra genes set their settings
-    out.result = run_episode(*episode, job.genome);
-  } catch (const std::exception& e) {
-    out.result = EpisodeResult{};
-    out.result.genome = job.genome;
-    out.result.valid = false;
-    out.result.reason = std::string("evaluation failed: ") + e.what();
-    out.result.fitness = FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
-  }
-  if (!std::isfinite(out.result.fitness.total)) {  // never hand a NaN to the GA
-    out.result.valid = false;
-    out.result.reason = "non-finite fitness";
-    out.result.fitness = FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
-  }
-  out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (job.check_cpg && episode) {  // after wall_ms: that is the episode's time
-    try {
-      out.cpg = check_cpg(*episode, job.genome);
-    } catch (const std::exception&) {  // a genome the network cannot take: no check to report
-    }
-  }
+  out.result = std::move(evaluation.result);
+  out.wall_ms = evaluation.wall_ms;
+  out.cpg = evaluation.cpg;
   return out;
 }
 
