@@ -9,8 +9,10 @@ EROS_PACKAGES=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libcxxopts-
                catch2 liburdfdom-dev libtinyxml-dev python3-matplotlib openmpi-bin libopenmpi-dev
                slurm-wlm munge libjs-three python3-pil python3-cmaes)
 # What the tests need on top: headless Chromium and its driver for browser_check, ffmpeg
-# for animate.py's MP4s.
-EROS_TEST_PACKAGES=(chromium chromium-driver ffmpeg)
+# for animate.py's MP4s, DEAP and Optuna for the examples that run eros inside them, venv,
+# pip and setuptools to install the Python package into a fresh venv (venv_check).
+EROS_TEST_PACKAGES=(chromium chromium-driver ffmpeg python3-deap python3-optuna python3-venv python3-pip
+                    python3-setuptools)
 
 # Installs the Debian packages that are missing (apt-get; sudo when not root): the
 # arguments, or EROS_PACKAGES without any.

@@ -55,11 +55,19 @@ def main():
         check(client.default_eros() == eros, "default_eros() does not take $EROS first")
     finally:
         os.environ.pop("EROS") if saved_env is None else os.environ.update(EROS=saved_env)
-    check(all(getattr(eroslib, name) is getattr(client, name) for name in client.__all__),
+    former = ["Server", "ServerError", "RequestError", "EvalError", "run_eval", "eval_command", "six_decimals",
+              "default_eros", "add_eros_argument", "require_eros", "MAX_BATCH", "PROTOCOL_FIELDS"]
+    check(all(getattr(eroslib, name) is getattr(client, name) for name in former),
           "scripts/eroslib.py does not re-export eros.client")
 
     evals = [without_timing(client.run_eval(eros, g, seconds=SECONDS)) for g in GENOMES]
     check(all("cpg" in client.run_eval(eros, g, seconds=SECONDS) for g in GENOMES[:1]), "eval has no cpg")
+
+    # disagreements(): what an optimiser checks its scores with.
+    scored = [(g, e["fitness"]["total"]) for g, e in zip(GENOMES, evals)]
+    check(client.disagreements(eros, scored + scored[:1], seconds=SECONDS) == ([], 3), "disagreements with itself")
+    differing, walked = client.disagreements(eros, scored[:1], seconds=2 * SECONDS)
+    check(walked == 1 and len(differing) == 1 and differing[0][1] == scored[0][1], "a longer episode agreed")
 
     # One pipe; the batch split in pieces of 2 (MAX_BATCH) comes back whole and in order.
     saved, server_module.MAX_BATCH = server_module.MAX_BATCH, 2

@@ -9,9 +9,9 @@ TCP), one `eros eval` (run_eval), and where the binary is (default_eros).
 docs/server.md is the protocol, docs/events.md the result fields.
 """
 from eros.client.binary import add_eros_argument, default_eros, require_eros
-from eros.client.eros_eval import EvalError, eval_command, run_eval, six_decimals
+from eros.client.eros_eval import disagreements, EvalError, eval_command, run_eval, six_decimals
 from eros.client.errors import RequestError, ServerError
 from eros.client.server import MAX_BATCH, PROTOCOL_FIELDS, Server
 
-__all__ = ["add_eros_argument", "default_eros", "require_eros", "RequestError", "ServerError", "EvalError",
+__all__ = ["add_eros_argument", "default_eros", "require_eros", "RequestError", "ServerError", "EvalError", "disagreements",
            "eval_command", "run_eval", "six_decimals", "MAX_BATCH", "PROTOCOL_FIELDS", "Server"]

@@ -46,3 +46,20 @@ def run_eval(eros, genome=None, **options):
     if done.returncode != 0:
         raise EvalError(command, done.returncode, done.stderr.strip())
     return json.loads(done.stdout)
+
+
+def disagreements(eros, scored, **options):
+    """Checks scores against `eros eval`: of the (genome, fitness total) pairs SCORED, those
+    whose genome walked alone by `eros eval` (OPTIONS as for eval_command: seconds, settings,
+    ...) gives another total, as [(genome, scored total, eval total)]; and how many distinct
+    genomes were walked. How an optimiser checks what the server told it."""
+    differing, seen = [], set()
+    for genome, total in scored:
+        key = tuple(float(g) for g in genome)
+        if key in seen:
+            continue
+        seen.add(key)
+        alone = run_eval(eros, list(key), **options)["fitness"]["total"]
+        if alone != total:
+            differing.append((list(key), total, alone))
+    return differing, len(seen)
