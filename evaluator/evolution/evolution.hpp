@@ -1,7 +1,8 @@
 #pragma once
-// An evolution: R independent SSGA runs (seeds S..S+R−1) sharing one evaluation pool,
-// writing the JSON-lines events of docs/events.md and a checkpoint after every
-// generation, so that a run killed at any moment resumes to the same events.
+// An evolution: R independent runs of the SSGA or CMA-ES (seeds S..S+R−1) sharing one
+// evaluation pool, writing the JSON-lines events of docs/events.md and a checkpoint after
+// every generation, so that a run killed at any moment resumes to the same events. Its
+// settings are evolution_settings.hpp, its checkpoint checkpoint.hpp; this is the loop.
 
 #include <atomic>
 #include <cstdint>
@@ -15,42 +16,13 @@
 #include <nlohmann/json.hpp>
 
 #include "evaluator/episode/episode.hpp"
+#include "evaluator/evolution/checkpoint.hpp"
 #include "evaluator/evolution/events.hpp"
+#include "evaluator/evolution/evolution_settings.hpp"
 #include "evaluator/evolution/trials.hpp"
 #include "evaluator/pool/pool.hpp"
-#include "ga/cmaes.hpp"
-#include "ga/ssga.hpp"
 
 namespace eros::evaluator {
-
-/// Which optimiser a run uses: the paper's steady-state GA, or CMA-ES (ga/cmaes.hpp).
-enum class Algorithm { ssga, cmaes };
-const char* to_string(Algorithm algorithm);
-std::optional<Algorithm> algorithm_from(const std::string& name);
-
-struct EvolutionSettings {
-  Algorithm algorithm = Algorithm::ssga;
-  ga::GaSettings ga;           ///< the paper's defaults: population 16, 500 generations, λ = 1; its
-                               ///< `generations` is the run length for either algorithm
-  ga::CmaesSettings cmaes;     ///< λ (0: 4 + 3 ln n) and σ0; its generations are ga.generations
-  EpisodeSettings episode;     ///< 9 s episodes, ε = 0.3, 0.3, 0.7; its `genes` make the walking problem
-  std::uint64_t seed = 1;      ///< run r uses seed + r
-  int runs = 1;
-  TrialSettings trials;        ///< episodes per evaluation and what they draw (trials.hpp); 1, none: the paper's
-  /// A genome the first batch starts from (S1..S7 and the extra genes, within their ranges);
-  /// empty: a random first batch, the paper's.
-  std::vector<double> start_genome;
-};
-
-std::string validate(const EvolutionSettings& settings);
-nlohmann::json to_json(const EvolutionSettings& settings);
-/// A config file: {"seed": .., "runs": .., "algorithm": "ssga"|"cmaes", "ga": {...}, "cmaes": {...},
-/// "episode": {...}, "trials": {...}}; unknown fields are rejected. Applied on top of `base`.
-EvolutionSettings apply_config(EvolutionSettings base, const nlohmann::json& config);
-
-/// A seed written as decimal digits (events and configs carry seeds as text): throws
-/// std::invalid_argument, naming `what`, for a sign, another character or overflow.
-std::uint64_t parse_seed(const std::string& text, const std::string& what);
 
 struct EvolutionProgress {
   int generation = 0;           ///< of the slowest unfinished run
@@ -63,13 +35,6 @@ struct EvolutionProgress {
 };
 
 enum class EvolutionStatus { finished, interrupted };
-
-/// The checkpoint that belongs to an events file.
-/// 2: with the checksum and the events file's fingerprint (schema 1 checkpoints cannot be
-/// verified and are refused).
-constexpr int kCheckpointSchema = 2;
-
-std::string checkpoint_path(const std::string& events_path);
 
 class Evolution {
  public:
@@ -119,7 +84,7 @@ class Evolution {
   EventWriter events_;
   std::vector<std::unique_ptr<ga::Optimiser>> runs_;
   /// Result fields of the current population members, per run, by individual id.
-  std::vector<std::map<long long, nlohmann::json>> details_;
+  std::vector<MemberDetails> details_;
   /// What the last checkpoint covers of the events file (at first: the run events, which
   /// resume() starts again from): a checkpoint that cannot be written cuts the file back to it.
   std::uint64_t checkpointed_bytes_ = 0, checkpointed_hash_ = kFnvOffset;

@@ -1,0 +1,51 @@
+#pragma once
+// The checkpoint of an evolution: written whole after every generation beside its events
+// file, and read back only after verifying all of it (docs/evolution.md).
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "evaluator/evolution/events.hpp"
+#include "evaluator/evolution/evolution_settings.hpp"
+#include "ga/optimiser.hpp"
+
+namespace eros::evaluator {
+
+/// The checkpoint that belongs to an events file.
+/// 2: with the checksum and the events file's fingerprint (schema 1 checkpoints cannot be
+/// verified and are refused).
+constexpr int kCheckpointSchema = 2;
+
+std::string checkpoint_path(const std::string& events_path);
+
+/// Result fields (fitness, distance_m, fell) of a run's current members, by individual id.
+using MemberDetails = std::map<long long, nlohmann::json>;
+
+/// What a checkpoint holds.
+struct Checkpoint {
+  EvolutionSettings settings;
+  std::vector<std::unique_ptr<ga::Optimiser>> runs;
+  std::vector<MemberDetails> details;      ///< one per run
+  std::uint64_t events_bytes = 0;          ///< how much of the events file it covers
+  std::uint64_t events_hash = kFnvOffset;  ///< the fingerprint (fnv1a) of those bytes
+};
+
+/// The checkpoint as written: its fields and their checksum.
+nlohmann::json checkpoint_json(const EvolutionSettings& settings, const std::vector<std::unique_ptr<ga::Optimiser>>& runs,
+                               const std::vector<MemberDetails>& details, std::uint64_t events_bytes,
+                               std::uint64_t events_hash);
+/// Writes `checkpoint` to `path` whole or not at all (a temp file, then a rename): a reader,
+/// or a resume after SIGKILL, sees the old one or the new one. Returns why it failed, empty
+/// when it was written.
+std::string write_checkpoint(const std::string& path, const nlohmann::json& checkpoint);
+/// Reads the checkpoint of `events_path` and verifies it whole: its schema and checksum,
+/// every optimiser state against the settings, and that the events file begins with the
+/// bytes it recorded. Throws std::runtime_error naming what is wrong; reads only.
+Checkpoint read_checkpoint(const std::string& events_path);
+
+}  // namespace eros::evaluator

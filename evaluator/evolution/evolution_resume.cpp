@@ -1,0 +1,62 @@
+// Resuming an evolution: from its verified checkpoint, or, killed before the first one, from
+// its run events.
+#include <filesystem>
+#include <stdexcept>
+
+#include "evaluator/evolution/evolution.hpp"
+
+namespace eros::evaluator {
+
+Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
+                                             const std::string& events_path) {
+  const std::string checkpoint = checkpoint_path(events_path);
+  auto refuse = [&](const std::string& why) {
+    return std::runtime_error("no checkpoint '" + checkpoint + "' to resume from, and " + why + "; nothing was changed");
+  };
+  std::vector<nlohmann::json> run_events;
+  bool finished_generations = false;
+  try {
+    read_events(events_path, [&](const nlohmann::json& event) {
+      const std::string kind = event.is_object() ? event.value("event", std::string()) : std::string();
+      finished_generations = finished_generations || kind == "generation" || kind == "done";
+      if (kind == "run") run_events.push_back(event);
+    });
+  } catch (const std::runtime_error& e) {
+    throw refuse(e.what());
+  }
+  if (finished_generations)
+    throw refuse("the events file '" + events_path + "' has finished generations (was the checkpoint removed?)");
+  if (run_events.empty()) throw refuse("'" + events_path + "' holds no run event (not an eros events file?)");
+  try {
+    const EvolutionSettings settings = apply_config(EvolutionSettings{}, run_events.front().at("settings"));
+    if (const std::string why = validate(settings); !why.empty()) throw refuse("its run event's settings: " + why);
+    if (static_cast<int>(run_events.size()) > settings.runs) throw refuse("it has more run events than runs");
+    for (std::size_t r = 0; r < run_events.size(); ++r)
+      if (run_events[r].at("settings") != run_events.front().at("settings") ||
+          run_events[r].at("seed").get<std::string>() != std::to_string(settings.seed + r))
+        throw refuse("its run events disagree");
+    // Killed in generation 0, before the first checkpoint: the same settings start it again,
+    // and as the evolution is deterministic the finished file is an unbroken run's.
+    Evolution evolution(model, pool, settings, events_path);
+    evolution.restarted_ = true;
+    return evolution;
+  } catch (const nlohmann::json::exception& e) {
+    throw refuse(std::string("its run event is not usable: ") + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw refuse(std::string("its run event is not usable: ") + e.what());
+  }
+}
+
+Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path) {
+  std::error_code exists_error;
+  if (!std::filesystem::exists(checkpoint_path(events_path), exists_error) && std::filesystem::exists(events_path, exists_error))
+    return restart_from_run_events(model, pool, events_path);
+  Checkpoint checkpoint = read_checkpoint(events_path);
+  // Verified: now the events file may be cut back to the checkpoint.
+  Evolution evolution(model, pool, checkpoint.settings, events_path, checkpoint.events_bytes, checkpoint.events_hash);
+  evolution.runs_ = std::move(checkpoint.runs);
+  evolution.details_ = std::move(checkpoint.details);
+  return evolution;
+}
+
+}  // namespace eros::evaluator
