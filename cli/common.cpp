@@ -34,19 +34,53 @@ void add_model_options(cxxopts::Options& options) {
                                cxxopts::value<std::string>()->default_value(robot_model::default_urdf_path()));
 }
 
+namespace {
+
+// The physics options and the settings fields they set.
+struct PhysicsOption {
+  const char* name;
+  const char* path;
+};
+constexpr PhysicsOption kPhysicsOptions[] = {{"physics-step", "world.time_step_s"},
+                                             {"solver", "world.solver"},
+                                             {"solver-iterations", "world.solver_iterations"},
+                                             {"friction", "world.ground_friction"},
+                                             {"servo", "servos.mode"}};
+
+// A default as the command line writes it: JSON text without its quotes.
+std::string flag_text(const std::string& json_value) {
+  const nlohmann::json value = nlohmann::json::parse(json_value);
+  return value.is_string() ? value.get<std::string>() : json_value;
+}
+
+}  // namespace
+
 void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world,
                          const robot_model::ServoSettings& servos) {
-  options.add_options("Physics")
-      ("physics-step", "Physics time step (s)", cxxopts::value<std::string>()->default_value(std::to_string(world.time_step_s)))
-      ("solver", "Constraint solver: joint_space (servos in the mass matrix, contacts converged; needs --servo servo) "
-                 "or sequential_impulse (Bullet's)",
-       cxxopts::value<std::string>()->default_value(engine::to_string(world.solver)))
-      ("solver-iterations", "Constraint solver iterations per step (joint_space: the most contact sweeps)",
-       cxxopts::value<std::string>()->default_value(std::to_string(world.solver_iterations)))
-      ("friction", "Ground friction coefficient (contact friction = this x 1.0 of the soles)",
-       cxxopts::value<std::string>()->default_value(std::to_string(world.ground_friction)))
-      ("servo", "Joint servos: motor (velocity servo rows), pd (explicit PD torques) or servo (implicit PD law)",
-       cxxopts::value<std::string>()->default_value(robot_model::to_string(servos.mode)));
+  auto add = options.add_options("Physics");
+  for (const PhysicsOption& option : kPhysicsOptions) {
+    const evaluator::SettingsEntry entry = evaluator::physics_entry(option.path, world, servos);
+    add(option.name, entry.doc + " (settings field " + entry.path + ")",
+        cxxopts::value<std::string>()->default_value(flag_text(entry.value)));
+  }
+}
+
+void apply_physics_options(const cxxopts::ParseResult& args, engine::WorldSettings& world,
+                           robot_model::ServoSettings& servos) {
+  for (const PhysicsOption& option : kPhysicsOptions) {
+    if (!args.count(option.name)) continue;
+    const std::string kind = evaluator::physics_entry(option.path, world, servos).kind;
+    const nlohmann::json value = kind == "number"    ? nlohmann::json(number_option(args, option.name))
+                                 : kind == "integer" ? nlohmann::json(integer_option(args, option.name))
+                                                     : nlohmann::json(string_option(args, option.name));
+    try {
+      evaluator::apply_physics_override(world, servos, option.path, value);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--") + option.name + ": " + e.what());
+    }
+  }
+  if (const std::string why = engine::validate(world); !why.empty())
+    throw UsageError("--physics-step/--solver/--solver-iterations/--friction: " + why);
 }
 
 std::string string_option(const cxxopts::ParseResult& args, const std::string& name) {
@@ -90,26 +124,6 @@ robot_model::RobotModel load_model(const cxxopts::ParseResult& args) {
                                   "); install eros with its share/eros folder, or pass --urdf FILE");
   }
   return robot_model::load_robot_model(path);
-}
-
-engine::WorldSettings world_settings(const cxxopts::ParseResult& args, engine::WorldSettings world) {
-  world.time_step_s = number_option(args, "physics-step");
-  const std::string solver = string_option(args, "solver");
-  const auto parsed = engine::solver_from(solver);
-  if (!parsed) throw UsageError("--solver must be 'joint_space' or 'sequential_impulse', got '" + solver + "'");
-  world.solver = *parsed;
-  world.solver_iterations = integer_option(args, "solver-iterations");
-  world.ground_friction = number_option(args, "friction");
-  if (const std::string why = engine::validate(world); !why.empty()) throw UsageError("--physics-step/--solver/--solver-iterations/--friction: " + why);
-  return world;
-}
-
-robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args, robot_model::ServoSettings servos) {
-  const std::string mode = string_option(args, "servo");
-  const auto parsed = robot_model::servo_mode_from(mode);
-  if (!parsed) throw UsageError("--servo must be 'motor', 'pd' or 'servo', got '" + mode + "'");
-  servos.mode = *parsed;
-  return servos;
 }
 
 void print_json_line(const nlohmann::json& value) {

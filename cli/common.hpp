@@ -7,9 +7,7 @@
 #include <cxxopts.hpp>
 #include <nlohmann/json.hpp>
 
-#include "engine/world.hpp"
-#include "evaluator/episode/episode.hpp"
-#include "robot_model/robot.hpp"
+#include "evaluator/episode/episode_settings.hpp"
 #include "robot_model/robot_model.hpp"
 
 namespace eros::cli {
@@ -30,13 +28,16 @@ bool parse_or_help(cxxopts::Options& options, int argc, char** argv, cxxopts::Pa
 
 /// --urdf, and the physics options shared by verbs that simulate.
 void add_model_options(cxxopts::Options& options);
-/// The options' defaults are the given settings' (the episode's and the stand's are the same).
+/// Each physics option sets one field of the settings registry (settings_json.hpp), whose
+/// meaning is its help; its default is the given settings' (the episode's and the stand's are
+/// the same).
 void add_physics_options(cxxopts::Options& options, const engine::WorldSettings& world,
                          const robot_model::ServoSettings& servos);
+/// Applies the physics options given on the command line (only those) to the settings, and
+/// checks the world's settings that result.
+void apply_physics_options(const cxxopts::ParseResult& args, engine::WorldSettings& world,
+                           robot_model::ServoSettings& servos);
 robot_model::RobotModel load_model(const cxxopts::ParseResult& args);
-/// `base` with the physics options applied.
-engine::WorldSettings world_settings(const cxxopts::ParseResult& args, engine::WorldSettings base);
-robot_model::ServoSettings servo_settings(const cxxopts::ParseResult& args, robot_model::ServoSettings base);
 
 /// The value of a numeric option, parsed strictly: a finite number, nothing after it.
 /// Options are declared as strings so that the error can name the option.

@@ -92,8 +92,7 @@ int eval_command(int argc, char** argv) {
     throw UsageError("--run and --generation go with --from");
   }
   if (!genome_from_file || args.count("seconds")) settings.seconds = number_option(args, "seconds");
-  settings.world = world_settings(args, settings.world);
-  settings.servos = servo_settings(args, settings.servos);
+  apply_physics_options(args, settings.world, settings.servos);
   apply_settings_option(args, settings);
   // --sls is applied after --settings: the flag says what runs.
   if (args.count("sls")) settings.sls.enabled = on_off_option(args, "sls");

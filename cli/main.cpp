@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/common.hpp"
+#include "engine/bullet_build.hpp"
 #include "generated/eros_version.hpp"
 
 namespace {

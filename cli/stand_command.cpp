@@ -15,8 +15,7 @@ int stand_command(int argc, char** argv) {
 
   evaluator::StandSettings settings;
   settings.seconds = number_option(args, "seconds");
-  settings.world = world_settings(args, settings.world);
-  settings.servos = servo_settings(args, settings.servos);
+  apply_physics_options(args, settings.world, settings.servos);
   if (const std::string why = evaluator::validate(settings); !why.empty()) throw UsageError(why);
   const robot_model::RobotModel model = load_model(args);
 

@@ -16,17 +16,13 @@
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 
+#include "engine/bullet_build.hpp"
 #include "engine/joint_space_solver.hpp"
 #include "engine/sphere_ground.hpp"
 #include "engine/terrain.hpp"
 #include "engine/world_settings.hpp"
 
 namespace eros::engine {
-
-/// The Bullet this build links (e.g. 324 for 3.24) and its scalar ("double" or "float"):
-/// written with results, since physics results differ between them.
-int bullet_version();
-std::string bullet_precision();
 
 /// One contact point between a body and the ground.
 struct GroundContact {

@@ -54,13 +54,14 @@ void assign(const std::string& path, const Json& value, bool& field) {
 
 void assign(const std::string& path, const Json& value, robot_model::ServoSettings::Mode& field) {
   const auto mode = value.is_string() ? robot_model::servo_mode_from(value.get<std::string>()) : std::nullopt;
-  if (!mode) throw std::invalid_argument("settings field '" + path + "' must be \"motor\", \"pd\" or \"servo\"");
+  if (!mode) throw std::invalid_argument("settings field '" + path + "' must be \"motor\", \"pd\" or \"servo\", got " + value.dump());
   field = *mode;
 }
 
 void assign(const std::string& path, const Json& value, engine::WorldSettings::Solver& field) {
   const auto solver = value.is_string() ? engine::solver_from(value.get<std::string>()) : std::nullopt;
-  if (!solver) throw std::invalid_argument("settings field '" + path + "' must be \"sequential_impulse\" or \"joint_space\"");
+  if (!solver) throw std::invalid_argument("settings field '" + path + "' must be \"sequential_impulse\" or \"joint_space\", got " +
+                                        value.dump());
   field = *solver;
 }
 
@@ -180,6 +181,33 @@ std::string settings_table_markdown() {
   out << "| field | kind | default | meaning |\n|---|---|---|---|\n";
   for (const SettingsEntry& e : settings_list()) out << "| `" << e.path << "` | " << e.kind << " | `" << e.value << "` | " << e.doc << " |\n";
   return out.str();
+}
+
+namespace {
+bool is_physics_path(const std::string& path) { return path.rfind("world.", 0) == 0 || path.rfind("servos.", 0) == 0; }
+}  // namespace
+
+SettingsEntry physics_entry(const std::string& path, const engine::WorldSettings& world,
+                            const robot_model::ServoSettings& servos) {
+  EpisodeSettings settings;
+  settings.world = world;
+  settings.servos = servos;
+  if (is_physics_path(path))
+    for (SettingsEntry& entry : settings_list(settings))
+      if (entry.path == path) return entry;
+  throw std::invalid_argument("'" + path + "' is not a field of the world's or the servos' settings");
+}
+
+void apply_physics_override(engine::WorldSettings& world, robot_model::ServoSettings& servos, const std::string& path,
+                            const nlohmann::json& value) {
+  if (!is_physics_path(path)) throw std::invalid_argument("'" + path + "' is not a field of the world's or the servos' settings");
+  EpisodeSettings settings;
+  settings.world = world;
+  settings.servos = servos;
+  const std::size_t dot = path.find('.');
+  apply_overrides(settings, {{path.substr(0, dot), {{path.substr(dot + 1), value}}}});
+  world = settings.world;
+  servos = settings.servos;
 }
 
 }  // namespace eros::evaluator

@@ -29,4 +29,13 @@ std::vector<SettingsEntry> settings_list(const EpisodeSettings& defaults = {});
 /// The list as the Markdown table of docs/settings.md.
 std::string settings_table_markdown();
 
+/// One field of the world's or the servos' settings ("world.solver", "servos.mode"), the part
+/// of the settings an episode and a stand share: its entry, with the default read from
+/// `world` and `servos`. Throws std::invalid_argument for another path.
+SettingsEntry physics_entry(const std::string& path, const engine::WorldSettings& world,
+                            const robot_model::ServoSettings& servos);
+/// Sets that field from JSON, as apply_overrides does (the same errors; nothing changed on one).
+void apply_physics_override(engine::WorldSettings& world, robot_model::ServoSettings& servos, const std::string& path,
+                            const nlohmann::json& value);
+
 }  // namespace eros::evaluator

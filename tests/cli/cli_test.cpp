@@ -316,7 +316,8 @@ TEST_CASE("eros eval --from replays a run's best with the run's own settings", "
   const TempDir dir("eros_cli_test");
   const std::string config = dir.file("config.json"), events = dir.file("events.jsonl");
   std::ofstream(config) << R"({"ga": {"population": 4, "generations": 2}, "runs": 2,
-    "episode": {"seconds": 0.6, "genes": {"extra": [{"path": "walking.knee_gain", "min": 0.05, "max": 0.35}]}}})";
+    "episode": {"seconds": 0.6, "world": {"time_step_s": 0.002, "ground_friction": 0.8},
+                "genes": {"extra": [{"path": "walking.knee_gain", "min": 0.05, "max": 0.35}]}}})";
   REQUIRE(run("evolve --threads 2 --config " + config + " --out " + events).exit_code == 0);
   std::map<std::pair<int, long long>, nlohmann::json> evaluations;
   nlohmann::json last_of_run1, generation1_of_run0;
@@ -337,6 +338,11 @@ TEST_CASE("eros eval --from replays a run's best with the run's own settings", "
   CHECK(replay["distance_m"] == recorded["distance_m"]);
   CHECK(replay["fitness"] == recorded["fitness"]);
   CHECK(replay["sim_seconds"].get<double>() == Approx(0.6).margin(0.01));  // the run's episode length
+  // The run's physics too (2 ms, friction 0.8): a physics option given on the command line
+  // overrides it, one not given leaves it.
+  const Run other_ground = run("eval --from " + events + " --run 1 --physics-step 0.004");
+  REQUIRE(other_ground.exit_code == 0);
+  CHECK(nlohmann::json::parse(other_ground.out)["distance_m"] != recorded["distance_m"]);
   const Run earlier = run("eval --from " + events + " --generation 1");
   REQUIRE(earlier.exit_code == 0);
   CHECK(nlohmann::json::parse(earlier.out)["genome"] == generation1_of_run0["best_genome"]);
@@ -399,7 +405,9 @@ TEST_CASE("eros eval rejects a bad genome, naming the gene", "[e2e]") {
       {"eval --settings @/tmp", "'/tmp' is a directory, not a file"},
       {"eval --settings @/nonexistent.json", "'/nonexistent.json' does not exist"},
       {"eval --seconds 1e-300", "seconds must be at least one control tick"},
-      {"eval --solver fastest", "--solver must be 'joint_space' or 'sequential_impulse'"},
+      {"eval --solver fastest", R"(--solver: settings field 'world.solver' must be "sequential_impulse" or "joint_space", got "fastest")"},
+      {"stand --servo stiff", R"(--servo: settings field 'servos.mode' must be "motor", "pd" or "servo", got "stiff")"},
+      {"stand --friction -1", "--physics-step/--solver/--solver-iterations/--friction: "},
       {"eval --servo motor", "choose the sequential_impulse solver"},
   };
   for (const auto& [arguments, expected] : cases) {
