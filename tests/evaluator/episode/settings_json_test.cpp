@@ -115,7 +115,7 @@ TEST_CASE("settings: a bad override names the field and changes nothing") {
   CHECK_THROWS_WITH(evaluator::apply_overrides(settings, Json::parse(R"({"world":{"solver_iterations":2.5}})")),
                     "settings field 'world.solver_iterations' must be an integer");
   CHECK_THROWS_WITH(evaluator::apply_overrides(settings, Json::parse(R"({"servos":{"mode":"torque"}})")),
-                    "settings field 'servos.mode' must be \"motor\", \"pd\" or \"servo\"");
+                    "settings field 'servos.mode' must be \"motor\", \"pd\" or \"servo\", got \"torque\"");
   CHECK_THROWS_WITH(evaluator::apply_overrides(settings, Json::parse(R"({"fall":3})")),
                     "settings field 'fall' must be an object");
   CHECK(evaluator::to_json(settings) == before);
