@@ -67,7 +67,8 @@ EpisodeData::EpisodeData(const EpisodeModel& model, const Genome& genome)
       start_height_m(start_position_m.z() - world.ground_height_m(start_position_m.x(), start_position_m.y())),
       previous_yaw_rad(sensors.torso_yaw_rad),
       fitness(model.settings().fitness, model.settings().seconds, model.settings().fall.max_tilt_rad),
-      fall_recorder(model.tick_s()) {
+      fall_recorder(model.tick_s()),
+      task(model.settings().task, sensors, model.settings().walking.ramp_end_s) {
   if (model.settings().sls.enabled) sls.emplace(model.settings().sls, model.tick_s());
 }
 
@@ -87,7 +88,8 @@ void step_control(const EpisodeModel& model, EpisodeData& d) {
     d.cpg.step(cpg_tick_s, d.cpg_inputs);
   else
     d.cpg.step(cpg_tick_s);
-  controller.targets(d.time_s, tick_s, d.cpg, read, d.controller, d.targets_rad);
+  if (d.task.active()) d.command = d.task.command(d.time_s, read);
+  controller.targets(d.time_s, tick_s, d.cpg, read, d.controller, d.targets_rad, d.command);
   if (d.sls) {
     d.sls->observe(read);
     const double ramp = controller.ramp(d.time_s);  // feedback grows with the gait, as the fixed feedback does
@@ -123,6 +125,7 @@ void step_physics(const EpisodeModel& model, EpisodeData& d) {
   sums.rms_roll_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.x(), 2);
   ++d.measured_ticks;
   d.fall_recorder.record(d.sim_seconds, s);
+  if (d.task.active()) d.task.record(d.sim_seconds, model.tick_s(), s);
   // Heights above the ground under the torso: on a slope or bumps the absolute z says nothing.
   const double torso_height_m =
       s.torso_position_m.z() - d.world.ground_height_m(s.torso_position_m.x(), s.torso_position_m.y());
@@ -155,6 +158,15 @@ EpisodeResult result_of(const EpisodeModel& model, const EpisodeData& d) {
   if (d.sls) result.sls = SlsOutcome{d.sls->gains(), d.sls->mean_error(), d.sls->learning_steps()};
   result.fitness = result.valid ? d.fitness.finish(result.distance_m, result.fell, result.sim_seconds)
                                 : FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
+  if (d.task.active()) {  // Eq. C7: the task's cost in place of the straight walk's speed and heading terms
+    result.task = d.task.finish(settings.seconds);
+    if (result.valid) {
+      Fitness& f = result.fitness;
+      const FitnessWeights& w = settings.fitness.weights;
+      f.task = result.task->cost;
+      f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + *f.task + f.fall_penalty;
+    }
+  }
   return result;
 }
 

@@ -23,6 +23,7 @@
 #include "evaluator/episode/episode_settings.hpp"
 #include "evaluator/episode/fall_analysis.hpp"
 #include "evaluator/episode/stability_learning.hpp"
+#include "evaluator/episode/task.hpp"
 #include "robot_model/cpg/cpg_analysis.hpp"
 #include "robot_model/cpg/walking_controller.hpp"
 #include "robot_model/robot.hpp"
@@ -56,6 +57,7 @@ struct EpisodeResult {
   double sim_seconds = 0;
   Oscillation oscillation;
   std::optional<SlsOutcome> sls;  ///< set when the SLS ran
+  std::optional<TaskOutcome> task;  ///< set for a task other than the straight walk
 };
 
 /// What is fixed while an episode runs. Built once (it validates the settings: throws
@@ -110,6 +112,7 @@ struct EpisodeData {
   cpg::WalkingController::State controller;
   std::optional<StabilityLearner> sls;  ///< set when the SLS is on
   SensorNoise noise;
+  cpg::WalkCommand command;              ///< what the walk is asked for this tick (set by step_control)
 
   // The current tick: set by step_control, read by the physics and a trace.
   long long tick = 0;                    ///< ticks completed so far
@@ -132,6 +135,7 @@ struct EpisodeData {
   bool fell = false;
   std::optional<double> fall_time_s;
   FallRecorder fall_recorder;            ///< the last seconds of true readings, for the fall's analysis
+  TaskTracker task;                      ///< the task's command each tick and its measurements
   std::optional<FallAnalysis> fall;
   bool valid = true;
   std::string reason;                    ///< why not valid

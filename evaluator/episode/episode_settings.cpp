@@ -31,6 +31,7 @@ std::string validate(const EpisodeSettings& s) {
   if (!(s.runaway_speed_mps > 0)) return "runaway_speed_mps must be positive";
   if (std::string why = validate(s.sls); !why.empty()) return why;
   if (std::string why = validate(s.disturbance); !why.empty()) return why;
+  if (std::string why = validate(s.task); !why.empty()) return why;
   if (s.disturbance.push_count > 0 && s.disturbance.push_start_s + s.disturbance.push_duration_s > s.seconds)
     return "disturbance.push_count is " + std::to_string(s.disturbance.push_count) + " but no push fits in the episode: " +
            "it ends at " + nlohmann::json(s.seconds).dump() + " s, before push_start_s + push_duration_s = " +

@@ -13,6 +13,7 @@
 #include "evaluator/episode/fitness.hpp"
 #include "evaluator/episode/problem.hpp"
 #include "evaluator/episode/stability_settings.hpp"
+#include "evaluator/episode/task_settings.hpp"
 #include "robot_model/cpg/balance_feedback_settings.hpp"
 #include "robot_model/cpg/walking_design.hpp"
 #include "robot_model/servo_settings.hpp"
@@ -31,6 +32,7 @@ struct EpisodeSettings {
   GeneRange genes;                    ///< the walking problem's range (problem.hpp)
   StabilitySettings sls;              ///< the stability learning system (off by default)
   DisturbanceSettings disturbance;    ///< pushes and sensor noise (none by default)
+  TaskSettings task;                  ///< what the walk is asked for (the paper's straight walk by default)
   int physics_steps_per_control_tick = 1;  ///< the CPG and controller run every this many physics steps
   double runaway_speed_mps = 50;  ///< a torso faster than this means the simulation diverged
 };

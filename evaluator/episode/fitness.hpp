@@ -4,6 +4,7 @@
 // with σ̄ the mean |tilt| (Eqs. 5, 7, 8), v̄ the mean forward speed (Eq. 9) and
 // v̄′ = max(0, v_target − v̄) the speed not reached (docs/paper.md §4).
 
+#include <optional>
 #include <string>
 
 namespace eros::evaluator {
@@ -40,6 +41,7 @@ struct Fitness {
   double velocity_shortfall = 0;  ///< v̄′ (m/s)
   double heading_change = 0;      ///< mean |yaw rate| (rad/s)
   double fall_penalty = 0;        ///< (ε1 + ε2)·max tilt when fallen (or, scaled, too slow), else 0
+  std::optional<double> task;     ///< a task's cost (task.hpp), in place of the speed and heading terms
 };
 
 /// Accumulates per-tick samples over an episode of planned length T.

@@ -2,7 +2,28 @@
 
 namespace eros::evaluator {
 
-nlohmann::json result_fields(const EpisodeResult& r) {
+namespace {
+
+nlohmann::json task_fields(const TaskOutcome& t) {
+  nlohmann::json out = {{"kind", to_string(t.kind)},
+                        {"cost", t.cost},
+                        {"path_length_m", t.path_length_m},
+                        {"final_heading_rad", t.final_heading_rad},
+                        {"final_x_m", t.final_x_m},
+                        {"final_y_m", t.final_y_m}};
+  if (t.kind == TaskKind::follow) {
+    out["rms_speed_error_mps"] = t.rms_speed_error_mps;
+    out["rms_heading_error_rad"] = t.rms_heading_error_rad;
+  } else if (t.kind == TaskKind::go_to) {
+    out["distance_left_m"] = t.distance_left_m;
+    out["arrival_time_s"] = t.arrival_time_s ? nlohmann::json(*t.arrival_time_s) : nlohmann::json(nullptr);
+    out["arrival_heading_error_rad"] = t.arrival_heading_error_rad;
+  }
+  return out;
+}
+
+// The straight walk's fields, every result has them.
+nlohmann::json walk_fields(const EpisodeResult& r) {
   const Fitness& f = r.fitness;
   return {{"genome", r.genome},
           {"fitness",
@@ -37,6 +58,16 @@ nlohmann::json result_fields(const EpisodeResult& r) {
                                          {"mean_error", r.sls->mean_error},
                                          {"learning_steps", r.sls->learning_steps}}
                         : nlohmann::json(nullptr)}};
+}
+
+}  // namespace
+
+nlohmann::json result_fields(const EpisodeResult& r) {
+  nlohmann::json out = walk_fields(r);
+  // Only with a task: the straight walk's results stay as they were, byte for byte.
+  if (r.task) out["task"] = task_fields(*r.task);
+  if (r.fitness.task) out["fitness"]["task"] = *r.fitness.task;
+  return out;
 }
 
 nlohmann::json cpg_fields(const cpg::CpgOscillation& cpg) {

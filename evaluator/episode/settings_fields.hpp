@@ -79,6 +79,9 @@ void fields(cpg::WalkingDesign& s, V&& visit) {
   visit("hip_roll_per_torso_roll", s.hip_roll_per_torso_roll, "rad/rad: fixed feedback of torso roll into both hips");
   visit("hip_yaw_per_torso_yaw", s.hip_yaw_per_torso_yaw, "rad/rad: heading hold in both hips");
   visit("swing_lift_rad", s.swing_lift_rad, "rad: extra knee flexion while the leg's knee signal is negative (its swing; full from Θ = −0.3), the hip and the ankle taking half each (0: no lift)");
+  visit("hip_yaw_per_turn_rate", s.hip_yaw_per_turn_rate, "rad per unit Θ_hip per rad/s of turn demand: each hip's yaw swings with its step (walk command only)");
+  visit("stride_per_turn_rate", s.stride_per_turn_rate, "per rad/s of turn demand: the outer leg's stride longer, the inner's shorter (walk command only)");
+  visit("max_hip_yaw_rad", s.max_hip_yaw_rad, "rad: the commanded hip yaw swing is clipped to ±this");
   visit("ramp_start_s", s.ramp_start_s, "s: the oscillation's cosine ramp starts");
   visit("ramp_end_s", s.ramp_end_s, "s: and ends");
 }
@@ -167,6 +170,26 @@ void fields(DisturbanceSettings& s, V&& visit) {
 }
 
 template <class V>
+void fields(TaskSettings& s, V&& visit) {
+  visit("kind", s.kind, "\"walk\" (the paper's straight walk and Eq. 10), \"follow\" (the schedule) or \"go_to\" (the target point)");
+  visit("schedule", s.schedule, "follow: [{\"start_s\": .., \"forward_mps\": .., \"turn_rate_rad_s\": ..}], from 0 s, rising");
+  visit("target_x_m", s.target_x_m, "m: go_to's point ahead of the start (+x)");
+  visit("target_y_m", s.target_y_m, "m: and to its left (+y)");
+  visit("arrive_radius_m", s.arrive_radius_m, "m: go_to has arrived within this of the point (then it steps in place)");
+  visit("nominal_speed_mps", s.nominal_speed_mps, "m/s: the straight walk's speed at stride 1 (a forward speed asks for stride = speed / this)");
+  visit("max_stride", s.max_stride, "the longest stride asked for (1: the design's step)");
+  visit("heading_gain_per_s", s.heading_gain_per_s, "1/s: turn demand per rad of heading error");
+  visit("max_turn_rate_rad_s", s.max_turn_rate_rad_s, "rad/s: the largest turn demand");
+  visit("slow_radius_m", s.slow_radius_m, "m: go_to's stride falls linearly to 0 within this of the point");
+  visit("min_turn_stride", s.min_turn_stride, "go_to: the stride while it turns toward the point");
+  visit("stop_s", s.stop_s, "s: go_to, once arrived, the oscillation fades out over this and the robot stands");
+  visit("speed_error_weight", s.speed_error_weight, "task fitness per m/s of RMS forward-speed error (follow)");
+  visit("heading_error_weight", s.heading_error_weight, "per rad of RMS heading error (follow) or of the heading error on arrival (go_to)");
+  visit("distance_weight", s.distance_weight, "per m left to the point at the end (go_to)");
+  visit("time_weight", s.time_weight, "per episode of time to arrive, the whole episode if it never does (go_to)");
+}
+
+template <class V>
 void fields(EpisodeSettings& s, V&& visit) {
   visit("seconds", s.seconds, "s: episode length");
   visit.section("world", s.world);
@@ -179,6 +202,7 @@ void fields(EpisodeSettings& s, V&& visit) {
   visit.section("genes", s.genes);
   visit.section("sls", s.sls);
   visit.section("disturbance", s.disturbance);
+  visit.section("task", s.task);
   visit("physics_steps_per_control_tick", s.physics_steps_per_control_tick, "physics steps per CPG and controller tick");
   visit("runaway_speed_mps", s.runaway_speed_mps, "m/s: a faster torso means the simulation diverged");
 }

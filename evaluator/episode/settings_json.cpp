@@ -24,12 +24,22 @@ Json value_of(const std::vector<ExtraGene>& genes) {
   return out;
 }
 
+Json value_of(TaskKind v) { return to_string(v); }
+Json value_of(const std::vector<CommandSegment>& schedule) {
+  Json out = Json::array();
+  for (const CommandSegment& c : schedule)
+    out.push_back({{"start_s", c.start_s}, {"forward_mps", c.forward_mps}, {"turn_rate_rad_s", c.turn_rate_rad_s}});
+  return out;
+}
+
 const char* kind_of(double) { return "number"; }
 const char* kind_of(int) { return "integer"; }
 const char* kind_of(bool) { return "boolean"; }
 const char* kind_of(robot_model::ServoSettings::Mode) { return "text"; }
 const char* kind_of(engine::WorldSettings::Solver) { return "text"; }
 const char* kind_of(const std::vector<ExtraGene>&) { return "list"; }
+const char* kind_of(TaskKind) { return "text"; }
+const char* kind_of(const std::vector<CommandSegment>&) { return "list"; }
 
 void assign(const std::string& path, const Json& value, double& field) {
   if (!value.is_number()) throw std::invalid_argument("settings field '" + path + "' must be a number");
@@ -63,6 +73,27 @@ void assign(const std::string& path, const Json& value, engine::WorldSettings::S
   if (!solver) throw std::invalid_argument("settings field '" + path + "' must be \"sequential_impulse\" or \"joint_space\", got " +
                                         value.dump());
   field = *solver;
+}
+
+void assign(const std::string& path, const Json& value, TaskKind& field) {
+  if (!value.is_string() || !task_kind_from(value.get<std::string>(), field))
+    throw std::invalid_argument("settings field '" + path + "' must be \"walk\", \"follow\" or \"go_to\", got " + value.dump());
+}
+
+// A list of {"start_s": number, "forward_mps": number, "turn_rate_rad_s": number}, nothing else in them.
+void assign(const std::string& path, const Json& value, std::vector<CommandSegment>& field) {
+  if (!value.is_array()) throw std::invalid_argument("settings field '" + path + "' must be a list of {start_s, forward_mps, turn_rate_rad_s}");
+  std::vector<CommandSegment> schedule;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const Json& c = value[i];
+    const std::string where = "settings field '" + path + "[" + std::to_string(i) + "]'";
+    if (!c.is_object() || c.size() != 3 || !c.contains("start_s") || !c.contains("forward_mps") || !c.contains("turn_rate_rad_s"))
+      throw std::invalid_argument(where + " must be an object {\"start_s\": .., \"forward_mps\": .., \"turn_rate_rad_s\": ..}, got " + c.dump());
+    if (!c["start_s"].is_number() || !c["forward_mps"].is_number() || !c["turn_rate_rad_s"].is_number())
+      throw std::invalid_argument(where + ": start_s, forward_mps and turn_rate_rad_s must be numbers");
+    schedule.push_back({c["start_s"].get<double>(), c["forward_mps"].get<double>(), c["turn_rate_rad_s"].get<double>()});
+  }
+  field = std::move(schedule);
 }
 
 // A list of {"path": text, "min": number, "max": number}, nothing else in them.

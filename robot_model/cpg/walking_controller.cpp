@@ -22,6 +22,12 @@ std::string validate(const WalkingDesign& d) {
     return "hip_roll_posture_rad must be in [-0.3, 0.3] rad";
   if (!(std::isfinite(d.swing_lift_rad) && d.swing_lift_rad >= 0 && d.swing_lift_rad <= 0.5))
     return "swing_lift_rad must be in [0, 0.5] rad";
+  if (!(std::isfinite(d.hip_yaw_per_turn_rate) && std::abs(d.hip_yaw_per_turn_rate) <= 10))
+    return "hip_yaw_per_turn_rate must be in [-10, 10]";
+  if (!(std::isfinite(d.stride_per_turn_rate) && std::abs(d.stride_per_turn_rate) <= 5))
+    return "stride_per_turn_rate must be in [-5, 5]";
+  if (!(std::isfinite(d.max_hip_yaw_rad) && d.max_hip_yaw_rad >= 0 && d.max_hip_yaw_rad <= 1))
+    return "max_hip_yaw_rad must be in [0, 1] rad";
   if (!(d.ramp_start_s >= 0 && d.ramp_end_s >= d.ramp_start_s && std::isfinite(d.ramp_end_s)))
     return "ramp must satisfy 0 <= ramp_start_s <= ramp_end_s";
   return {};
@@ -74,21 +80,28 @@ double WalkingController::ramp(double t) const {
 }
 
 void WalkingController::targets(double time_s, double tick_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors,
-                                State& state, std::vector<double>& out) const {
+                                State& state, std::vector<double>& out, const WalkCommand& command) const {
   const WalkingDesign& d = design_;
   // Contact impacts make the raw gyro spiky; fed straight back they make the hips chatter.
   const double alpha = d.pitch_rate_filter_s > 0 ? tick_s / (d.pitch_rate_filter_s + tick_s) : 1.0;
   state.pitch_rate_rad_s += alpha * (sensors.torso_angular_velocity_rad_s.y() - state.pitch_rate_rad_s);
   out.assign(model_.joints().size(), 0.0);
-  const double a = ramp(time_s);
+  const bool commanded = command.active();  // when not, the straight walk's code alone: bit for bit
+  const double a = commanded ? ramp(time_s) * command.amplitude : ramp(time_s);
   auto theta = [&](int n) { return a * cpg.joint_signal(n); };
   const double pitch_feedback = d.hip_pitch_per_torso_pitch * sensors.torso_pitch_rad +
                                 d.hip_pitch_per_torso_pitch_rate * state.pitch_rate_rad_s;
   const double roll_feedback = d.hip_roll_per_torso_roll * sensors.torso_roll_rad;
 
+  const double u = command.turn_demand_rad_s;
   for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
                                         std::array{kHipPitchL, kKneeL, kAnklePitchL}}) {
     double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
+    if (commanded) {  // Eq. C5: the stride, longer on the outside of the turn (a left turn: u > 0, the right leg)
+      const double outer = hip == kHipPitchR ? 1.0 : -1.0;
+      const double stride = std::max(0.0, command.stride * (1 + outer * d.stride_per_turn_rate * u));
+      hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * stride * theta(hip);
+    }
     double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
     if (d.swing_lift_rad > 0) {  // skipped at 0, so the default walk stays bit for bit the same
       const double lift_rad = d.swing_lift_rad * swing_share(theta(knee));
@@ -114,6 +127,12 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   out[joint_of(kShoulderRollL)] = d.shoulder_roll_posture_rad + d.shoulder_roll_gain * theta(kShoulderRollL);
   // Straight walking (the paper has no turning): hip-z only holds the heading.
   out[left_hip_yaw_] = out[right_hip_yaw_] = d.hip_yaw_per_torso_yaw * sensors.torso_yaw_rad;
+  if (commanded) {  // Eq. C6: hold the commanded heading, and turn each foot with its step
+    const double hold = d.hip_yaw_per_torso_yaw * std::remainder(sensors.torso_yaw_rad - command.heading_ref_rad, 2 * std::numbers::pi);
+    const double swing = std::clamp(d.hip_yaw_per_turn_rate * u, -d.max_hip_yaw_rad, d.max_hip_yaw_rad);
+    out[left_hip_yaw_] = hold + swing * theta(kHipPitchL);
+    out[right_hip_yaw_] = hold + swing * theta(kHipPitchR);
+  }
   out[left_elbow_] = out[right_elbow_] = d.elbow_rad;
   if (feedback_.active())  // skipped when off, so the walks without it stay bit for bit the same
     add_balance_feedback(feedback_, balance_joints_, a, tick_s, sensors,

@@ -8,6 +8,7 @@
 
 #include "robot_model/cpg/balance_feedback.hpp"
 #include "robot_model/cpg/matsuoka_network.hpp"
+#include "robot_model/cpg/walk_command.hpp"
 #include "robot_model/cpg/walking_design.hpp"
 #include "robot_model/robot.hpp"
 #include "robot_model/robot_model.hpp"
@@ -37,9 +38,10 @@ class WalkingController {
   WalkingController(const robot_model::RobotModel& model, const WalkingDesign& design, const BalanceFeedback& feedback = {});
 
   /// Joint targets (rad, model joint order) at time t from the CPG and the sensors;
-  /// `tick_s` is the time since the last call.
+  /// `tick_s` is the time since the last call. `command`: what the walk is asked for (the
+  /// default: the straight walk).
   void targets(double time_s, double tick_s, const MatsuokaState& cpg, const robot_model::SensorReadings& sensors, State& state,
-               std::vector<double>& out) const;
+               std::vector<double>& out, const WalkCommand& command = {}) const;
   /// Entrainment (BalanceFeedback): fills `inputs` with the oscillators' external inputs s_i
   /// and returns true, or returns false when the pathway is off (no inputs at all).
   bool cpg_inputs(double time_s, const robot_model::SensorReadings& sensors, int neurons, Eigen::VectorXd& inputs) const;

@@ -34,6 +34,11 @@ struct WalkingDesign {
   // leg's own knee signal is negative, which is its swing; the hip and the ankle take half
   // each so the sole rises level under the hip. 0: off, the walk of the paper's design.
   double swing_lift_rad = 0;  ///< rad: extra knee flexion at full swing (knee Θ ≤ −kSwingFullTheta)
+  // Walk command (docs/controller.md, "Walk command"): how a turn demand u (rad/s) becomes
+  // joint targets. Unused while nothing is commanded: the straight walk stays bit for bit.
+  double hip_yaw_per_turn_rate = -0.4;  ///< rad of hip yaw per unit Θ_hip per rad/s of u: each foot turns with its step
+  double stride_per_turn_rate = 0.3;    ///< per rad/s of u: the outer leg's stride longer, the inner's shorter
+  double max_hip_yaw_rad = 0.4;         ///< the commanded hip yaw is clipped to ±this
   // Start-up: the oscillating part is blended in with a cosine ramp.
   double ramp_start_s = 0.5, ramp_end_s = 2.8103;
 };

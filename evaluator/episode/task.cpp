@@ -1,0 +1,159 @@
+#include "evaluator/episode/task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace eros::evaluator {
+namespace {
+
+double wrapped(double angle_rad) { return std::remainder(angle_rad, 2 * std::numbers::pi); }
+
+}  // namespace
+
+const char* to_string(TaskKind kind) {
+  switch (kind) {
+    case TaskKind::follow: return "follow";
+    case TaskKind::go_to: return "go_to";
+    case TaskKind::walk: break;
+  }
+  return "walk";
+}
+
+bool task_kind_from(const std::string& name, TaskKind& kind) {
+  for (const TaskKind k : {TaskKind::walk, TaskKind::follow, TaskKind::go_to})
+    if (name == to_string(k)) {
+      kind = k;
+      return true;
+    }
+  return false;
+}
+
+std::string validate(const TaskSettings& t) {
+  const auto in = [](double v, double lo, double hi) { return std::isfinite(v) && v >= lo && v <= hi; };
+  if (t.kind == TaskKind::follow && t.schedule.empty()) return "task.schedule must have a segment for the follow task";
+  for (std::size_t i = 0; i < t.schedule.size(); ++i) {
+    const CommandSegment& s = t.schedule[i];
+    const std::string where = "task.schedule[" + std::to_string(i) + "]";
+    if (!in(s.start_s, 0, 3600) || (i == 0 && s.start_s != 0) || (i > 0 && !(s.start_s > t.schedule[i - 1].start_s)))
+      return where + ".start_s must start at 0 and rise";
+    if (!in(s.forward_mps, 0, 2)) return where + ".forward_mps must be in [0, 2] m/s";
+    if (!in(s.turn_rate_rad_s, -3, 3)) return where + ".turn_rate_rad_s must be in [-3, 3] rad/s";
+  }
+  if (!in(t.target_x_m, -100, 100) || !in(t.target_y_m, -100, 100)) return "task.target_x_m and target_y_m must be in [-100, 100] m";
+  if (!in(t.arrive_radius_m, 0.01, 10)) return "task.arrive_radius_m must be in [0.01, 10] m";
+  if (!in(t.nominal_speed_mps, 0.01, 2)) return "task.nominal_speed_mps must be in [0.01, 2] m/s";
+  if (!in(t.max_stride, 0, 3)) return "task.max_stride must be in [0, 3]";
+  if (!in(t.heading_gain_per_s, 0, 20)) return "task.heading_gain_per_s must be in [0, 20] 1/s";
+  if (!in(t.max_turn_rate_rad_s, 0, 5)) return "task.max_turn_rate_rad_s must be in [0, 5] rad/s";
+  if (!in(t.slow_radius_m, 0.01, 10)) return "task.slow_radius_m must be in [0.01, 10] m";
+  if (!in(t.min_turn_stride, 0, 1)) return "task.min_turn_stride must be in [0, 1]";
+  if (!in(t.stop_s, 0.01, 10)) return "task.stop_s must be in [0.01, 10] s";
+  for (double w : {t.speed_error_weight, t.heading_error_weight, t.distance_weight, t.time_weight})
+    if (!in(w, 0, 100)) return "task weights must be in [0, 100]";
+  return {};
+}
+
+CommandSegment scheduled_command(const TaskSettings& task, double time_s) {
+  CommandSegment now{};
+  for (const CommandSegment& s : task.schedule)
+    if (s.start_s <= time_s) now = s;
+  return now;
+}
+
+double scheduled_heading_rad(const TaskSettings& task, double time_s) {
+  double heading = 0;
+  for (std::size_t i = 0; i < task.schedule.size() && task.schedule[i].start_s < time_s; ++i) {
+    const double end_s = i + 1 < task.schedule.size() ? std::min(time_s, task.schedule[i + 1].start_s) : time_s;
+    heading += task.schedule[i].turn_rate_rad_s * (end_s - task.schedule[i].start_s);
+  }
+  return heading;
+}
+
+void TaskTracker::Heading::update(double yaw_rad) {
+  rad += wrapped(yaw_rad - last_yaw_rad);
+  last_yaw_rad = yaw_rad;
+}
+
+TaskTracker::TaskTracker(const TaskSettings& task, const robot_model::SensorReadings& start, double measure_from_s)
+    : task_(task),
+      start_m_(start.torso_position_m.x(), start.torso_position_m.y()),
+      measure_from_s_(measure_from_s),
+      seen_heading_{start.torso_yaw_rad, start.torso_yaw_rad},
+      true_heading_{start.torso_yaw_rad, start.torso_yaw_rad},
+      last_m_(Eigen::Vector2d::Zero()) {}
+
+Eigen::Vector2d TaskTracker::position_of(const robot_model::SensorReadings& s) const {
+  return Eigen::Vector2d(s.torso_position_m.x(), s.torso_position_m.y()) - start_m_;
+}
+
+cpg::WalkCommand TaskTracker::command(double time_s, const robot_model::SensorReadings& seen) {
+  seen_heading_.update(seen.torso_yaw_rad);
+  const double heading = seen_heading_.rad;
+  const auto turn = [&](double demand) { return std::clamp(demand, -task_.max_turn_rate_rad_s, task_.max_turn_rate_rad_s); };
+  if (task_.kind == TaskKind::follow) {  // Eq. C1: feedforward rate plus heading feedback
+    const CommandSegment now = scheduled_command(task_, time_s);
+    const double reference = scheduled_heading_rad(task_, time_s);
+    return {std::clamp(now.forward_mps / task_.nominal_speed_mps, 0.0, task_.max_stride),
+            turn(now.turn_rate_rad_s + task_.heading_gain_per_s * (reference - heading)), reference, 1};
+  }
+  if (task_.kind != TaskKind::go_to) return {};
+  const Eigen::Vector2d to_target = Eigen::Vector2d(task_.target_x_m, task_.target_y_m) - position_of(seen);
+  if (!arrived_seen_s_ && to_target.norm() < task_.arrive_radius_m) {
+    arrived_seen_s_ = time_s;
+    arrived_heading_rad_ = heading;
+  }
+  if (arrived_seen_s_) {  // there: the oscillation fades out (a cosine) and the robot stands, heading held
+    const double fade = std::clamp((time_s - *arrived_seen_s_) / task_.stop_s, 0.0, 1.0);
+    return {0, 0, arrived_heading_rad_, 0.5 + 0.5 * std::cos(std::numbers::pi * fade)};
+  }
+  // Eq. C2: steer to the bearing, slow down near the point and while facing away from it.
+  const double error = wrapped(std::atan2(to_target.y(), to_target.x()) - heading);
+  const double stride = std::min(1.0, to_target.norm() / task_.slow_radius_m) *
+                        std::max(task_.min_turn_stride, std::cos(error));
+  return {std::min(stride, task_.max_stride), turn(task_.heading_gain_per_s * error), heading + error, 1};
+}
+
+void TaskTracker::record(double time_s, double tick_s, const robot_model::SensorReadings& truth) {
+  true_heading_.update(truth.torso_yaw_rad);
+  const Eigen::Vector2d here = position_of(truth);
+  path_m_ += (here - last_m_).norm();
+  last_m_ = here;
+  const double heading = true_heading_.rad;
+  const double forward_mps = truth.torso_velocity_mps.x() * std::cos(heading) + truth.torso_velocity_mps.y() * std::sin(heading);
+  speed_lp_mps_ += tick_s / (1.0 + tick_s) * (forward_mps - speed_lp_mps_);  // 1 s low-pass: the step's surge averaged out
+  if (task_.kind == TaskKind::go_to && !arrival_s_ &&
+      (Eigen::Vector2d(task_.target_x_m, task_.target_y_m) - here).norm() < task_.arrive_radius_m) {
+    arrival_s_ = time_s;
+    arrival_heading_rad_ = heading;
+  }
+  if (task_.kind != TaskKind::follow || time_s < measure_from_s_) return;
+  speed_error_sq_ += std::pow(speed_lp_mps_ - scheduled_command(task_, time_s).forward_mps, 2);
+  heading_error_sq_ += std::pow(heading - scheduled_heading_rad(task_, time_s), 2);
+  ++measured_;
+}
+
+TaskOutcome TaskTracker::finish(double planned_s) const {
+  TaskOutcome out;
+  out.kind = task_.kind;
+  out.path_length_m = path_m_;
+  out.final_heading_rad = true_heading_.rad;
+  out.final_x_m = last_m_.x();
+  out.final_y_m = last_m_.y();
+  if (task_.kind == TaskKind::follow) {  // Eq. C3
+    const double n = static_cast<double>(std::max<long long>(1, measured_));
+    out.rms_speed_error_mps = std::sqrt(speed_error_sq_ / n);
+    out.rms_heading_error_rad = std::sqrt(heading_error_sq_ / n);
+    out.cost = task_.speed_error_weight * out.rms_speed_error_mps + task_.heading_error_weight * out.rms_heading_error_rad;
+  } else if (task_.kind == TaskKind::go_to) {  // Eq. C4
+    out.distance_left_m = (Eigen::Vector2d(task_.target_x_m, task_.target_y_m) - last_m_).norm();
+    out.arrival_time_s = arrival_s_;
+    const double bearing = std::atan2(task_.target_y_m, task_.target_x_m);
+    out.arrival_heading_error_rad = wrapped((arrival_s_ ? arrival_heading_rad_ : true_heading_.rad) - bearing);
+    out.cost = task_.distance_weight * out.distance_left_m + task_.time_weight * arrival_s_.value_or(planned_s) / planned_s +
+               task_.heading_error_weight * std::abs(out.arrival_heading_error_rad);
+  }
+  return out;
+}
+
+}  // namespace eros::evaluator

@@ -1,0 +1,51 @@
+#pragma once
+// What an episode asks of the walk (docs/controller.md, "Tasks"): the paper's straight walk,
+// a command schedule to follow, or a point to walk to; with the guidance gains and the task's
+// fitness weights. Plain numbers: settings code reads them without the robot.
+
+#include <string>
+#include <vector>
+
+namespace eros::evaluator {
+
+enum class TaskKind {
+  walk,    ///< the paper's: walk straight ahead, Eq. 10's fitness
+  follow,  ///< follow `schedule`: forward speed and turn rate over time
+  go_to,   ///< walk to (target_x_m, target_y_m) and stop there
+};
+
+/// From `start_s` on (until the next segment): the forward speed and the turn rate asked for.
+struct CommandSegment {
+  double start_s = 0;
+  double forward_mps = 0;
+  double turn_rate_rad_s = 0;
+  bool operator==(const CommandSegment&) const = default;
+};
+
+struct TaskSettings {
+  TaskKind kind = TaskKind::walk;
+  std::vector<CommandSegment> schedule;  ///< follow: sorted by start_s, the first at 0
+  double target_x_m = 2, target_y_m = 0;  ///< go_to: the point, in the start frame (x ahead, y left)
+  double arrive_radius_m = 0.1;          ///< go_to: arrived within this distance of the point
+  // How a command becomes the controller's stride and turn demand.
+  double nominal_speed_mps = 0.22;       ///< the straight walk's speed at stride 1 (the paper's best: 0.225 m/s)
+  double max_stride = 1.5;               ///< the longest stride asked for
+  double heading_gain_per_s = 0.8;       ///< turn demand per rad of heading error
+  double max_turn_rate_rad_s = 0.6;      ///< the largest turn demand
+  double slow_radius_m = 0.4;            ///< go_to: the stride falls linearly to 0 within this distance
+  double min_turn_stride = 0.3;          ///< go_to: the stride while turning toward the point (stepping on the spot falls)
+  double stop_s = 1.0;                   ///< go_to: once arrived, the oscillation fades out over this (s), and it stands
+  // The task's fitness: weights of the tracking errors (docs/controller.md, "Tasks").
+  double speed_error_weight = 1;         ///< per m/s of RMS forward speed error (follow)
+  double heading_error_weight = 1;       ///< per rad of RMS heading error (follow), of the heading error on arrival (go_to)
+  double distance_weight = 1;            ///< go_to: per m left to the point at the end
+  double time_weight = 0.3;              ///< go_to: per episode of time taken to arrive (the whole episode if never)
+};
+
+const char* to_string(TaskKind kind);
+/// "walk", "follow" or "go_to"; nothing for any other name.
+bool task_kind_from(const std::string& name, TaskKind& kind);
+/// Empty when usable, else what is wrong.
+std::string validate(const TaskSettings& settings);
+
+}  // namespace eros::evaluator
