@@ -11,6 +11,7 @@ add_executable(eros_tests
   robot_model/cpg/matsuoka_network_test.cpp
   robot_model/cpg/sensor_feedback_test.cpp
   robot_model/cpg/balance_feedback_test.cpp
+  robot_model/cpg/walk_command_test.cpp
   rnn/elman_test.cpp
   ga/ssga_test.cpp
   ga/cmaes_test.cpp
@@ -18,6 +19,7 @@ add_executable(eros_tests
   evaluator/episode/genome_settings_test.cpp
   evaluator/episode/episode_settings_test.cpp
   evaluator/episode/evaluate_test.cpp
+  evaluator/episode/task_test.cpp
   evaluator/episode/fitness_test.cpp
   evaluator/episode/stand_test.cpp
   evaluator/episode/episode_test.cpp

@@ -1,0 +1,110 @@
+// Tasks and the walk command: the schedule's arithmetic, the settings, and real Bullet
+// episodes of the paper's best genome turning on command and walking to a point.
+
+#include <cmath>
+#include <numbers>
+
+#include <catch2/catch.hpp>
+
+#include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/result_json.hpp"
+#include "evaluator/episode/settings_json.hpp"
+#include "tests/test_support.hpp"
+
+using namespace eros;
+using evaluator::CommandSegment;
+using evaluator::TaskKind;
+
+namespace {
+
+evaluator::TaskSettings turn_after_ramp(double rate_rad_s) {
+  evaluator::TaskSettings task;
+  task.kind = TaskKind::follow;
+  task.schedule = {{0, 0.2, 0}, {3, 0.2, rate_rad_s}};
+  return task;
+}
+
+evaluator::EpisodeResult run(const evaluator::EpisodeSettings& settings) {
+  return evaluator::run_episode(test::eros_model(), evaluator::WalkingProblem::default_genome(), settings);
+}
+
+}  // namespace
+
+TEST_CASE("a schedule's command and heading at any time", "[task]") {
+  evaluator::TaskSettings task;
+  task.kind = TaskKind::follow;
+  task.schedule = {{0, 0.2, 0}, {2, 0.1, 0.5}, {4, 0.3, -0.25}};
+  CHECK(evaluator::scheduled_command(task, 1.9) == CommandSegment{0, 0.2, 0});
+  CHECK(evaluator::scheduled_command(task, 2.0) == CommandSegment{2, 0.1, 0.5});
+  CHECK(evaluator::scheduled_command(task, 9.0) == CommandSegment{4, 0.3, -0.25});
+  CHECK(evaluator::scheduled_heading_rad(task, 1.0) == 0);
+  CHECK(evaluator::scheduled_heading_rad(task, 3.0) == Approx(0.5));
+  CHECK(evaluator::scheduled_heading_rad(task, 6.0) == Approx(1.0 - 0.5));
+}
+
+TEST_CASE("task settings are checked and read by name", "[task][settings]") {
+  evaluator::EpisodeSettings settings;
+  settings.task.kind = TaskKind::follow;
+  CHECK(evaluator::validate(settings) == "task.schedule must have a segment for the follow task");
+  settings.task.schedule = {{1, 0.2, 0}};
+  CHECK(evaluator::validate(settings) == "task.schedule[0].start_s must start at 0 and rise");
+  settings.task.schedule = {{0, 0.2, 0}, {0, 0.2, 0.1}};
+  CHECK(evaluator::validate(settings) == "task.schedule[1].start_s must start at 0 and rise");
+
+  evaluator::EpisodeSettings read;
+  evaluator::apply_overrides(read, nlohmann::json::parse(R"({"task": {"kind": "go_to", "target_x_m": 1, "target_y_m": -1,
+      "schedule": [{"start_s": 0, "forward_mps": 0.1, "turn_rate_rad_s": 0.2}]}})"));
+  CHECK(read.task.kind == TaskKind::go_to);
+  CHECK(read.task.target_y_m == -1);
+  CHECK(read.task.schedule == std::vector<CommandSegment>{{0, 0.1, 0.2}});
+  evaluator::EpisodeSettings back;
+  evaluator::apply_overrides(back, evaluator::to_json(read));
+  CHECK(evaluator::to_json(back) == evaluator::to_json(read));
+  CHECK_THROWS_WITH(evaluator::apply_overrides(read, nlohmann::json::parse(R"({"task": {"kind": "dance"}})")),
+                    R"(settings field 'task.kind' must be "walk", "follow" or "go_to", got "dance")");
+  CHECK_THROWS_WITH(evaluator::apply_overrides(read, nlohmann::json::parse(R"({"task": {"schedule": [{"start_s": 0}]}})")),
+                    Catch::Contains("settings field 'task.schedule[0]' must be an object"));
+}
+
+TEST_CASE("the straight walk's result has no task, whatever the idle task fields say", "[task][episode]") {
+  evaluator::EpisodeSettings idle;
+  idle.seconds = 3;
+  idle.task.target_x_m = -5;  // go_to's point, unused by the walk task
+  const evaluator::EpisodeResult walk = run(idle);
+  evaluator::EpisodeSettings plain;
+  plain.seconds = 3;
+  CHECK(evaluator::result_fields(walk) == evaluator::result_fields(run(plain)));
+  CHECK_FALSE(evaluator::result_fields(walk).contains("task"));
+}
+
+TEST_CASE("a turn command turns the walk left and right by the scheduled heading", "[task][episode]") {
+  for (const double rate : {0.3, -0.3}) {
+    evaluator::EpisodeSettings settings;
+    settings.seconds = 9;
+    settings.task = turn_after_ramp(rate);
+    const evaluator::EpisodeResult r = run(settings);
+    INFO("turn rate " << rate);
+    REQUIRE(r.task);
+    CHECK_FALSE(r.fell);
+    CHECK(r.task->final_heading_rad == Approx(rate * 6).margin(0.15));  // 6 s of turning
+    CHECK(r.task->rms_heading_error_rad < 0.1);
+    CHECK(r.fitness.task == r.task->cost);
+    CHECK(r.fitness.total == Approx(0.3 * r.fitness.tilt_pitch + 0.3 * r.fitness.tilt_roll + r.task->cost));
+  }
+}
+
+TEST_CASE("go_to walks to a point ahead and to the left, and stands there", "[task][episode]") {
+  evaluator::EpisodeSettings settings;
+  settings.seconds = 12;
+  settings.task.kind = TaskKind::go_to;
+  settings.task.target_x_m = 1.0;
+  settings.task.target_y_m = 0.6;
+  const evaluator::EpisodeResult r = run(settings);
+  REQUIRE(r.task);
+  CHECK_FALSE(r.fell);
+  REQUIRE(r.task->arrival_time_s);
+  CHECK(*r.task->arrival_time_s < 11);
+  CHECK(r.task->distance_left_m < 0.15);  // it stopped there rather than stepping on past it
+  CHECK(std::abs(r.task->arrival_heading_error_rad) < 0.35);
+  CHECK(r.task->path_length_m > std::hypot(1.0, 0.6) - 0.1);
+}
