@@ -28,7 +28,7 @@ struct TaskSettings {
   double target_x_m = 2, target_y_m = 0;  ///< go_to: the point, in the start frame (x ahead, y left)
   double arrive_radius_m = 0.1;          ///< go_to: arrived within this distance of the point
   // How a command becomes the controller's stride and turn demand.
-  double nominal_speed_mps = 0.22;       ///< the straight walk's speed at stride 1 (the paper's best: 0.225 m/s)
+  double nominal_speed_mps = 0.27;       ///< the straight walk's steady speed at stride 1 (the paper's best, after its ramp)
   double max_stride = 1.5;               ///< the longest stride asked for
   double heading_gain_per_s = 0.8;       ///< turn demand per rad of heading error
   double max_turn_rate_rad_s = 0.6;      ///< the largest turn demand
