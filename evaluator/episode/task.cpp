@@ -94,6 +94,8 @@ cpg::WalkCommand TaskTracker::command(double time_s, const robot_model::SensorRe
   if (task_.kind == TaskKind::follow) {  // Eq. C1: feedforward rate plus heading feedback
     const CommandSegment now = scheduled_command(task_, time_s);
     const double reference = scheduled_heading_rad(task_, time_s);
+    reference_path_m_ += (time_s - last_command_s_) * now.forward_mps * Eigen::Vector2d(std::cos(reference), std::sin(reference));
+    last_command_s_ = time_s;
     return {std::clamp(now.forward_mps / task_.nominal_speed_mps, 0.0, task_.max_stride),
             turn(now.turn_rate_rad_s + task_.heading_gain_per_s * (reference - heading)), reference, 1};
   }
@@ -131,6 +133,11 @@ void TaskTracker::record(double time_s, double tick_s, const robot_model::Sensor
   speed_error_sq_ += std::pow(speed_lp_mps_ - scheduled_command(task_, time_s).forward_mps, 2);
   heading_error_sq_ += std::pow(heading - scheduled_heading_rad(task_, time_s), 2);
   ++measured_;
+}
+
+Eigen::Vector2d TaskTracker::reference_m() const {
+  if (task_.kind == TaskKind::go_to) return start_m_ + Eigen::Vector2d(task_.target_x_m, task_.target_y_m);
+  return start_m_ + reference_path_m_;
 }
 
 TaskOutcome TaskTracker::finish(double planned_s) const {

@@ -45,6 +45,12 @@ class TaskTracker {
   /// Measures the tick that ended at `time_s` (true readings).
   void record(double time_s, double tick_s, const robot_model::SensorReadings& truth);
   TaskOutcome finish(double planned_s) const;
+  /// Where the task wants the torso now, in the world (m): on a schedule, its path so far
+  /// (the commanded speed along the commanded heading from the start); go_to: the point.
+  Eigen::Vector2d reference_m() const;
+  /// Where it started, in the world (m).
+  const Eigen::Vector2d& start_m() const { return start_m_; }
+  const TaskSettings& settings() const { return task_; }
 
  private:
   struct Heading {  // an unwrapped heading from wrapped yaw readings
@@ -59,6 +65,8 @@ class TaskTracker {
   Heading seen_heading_, true_heading_;
   std::optional<double> arrived_seen_s_;  ///< the guidance's own view: when it got there (then it stops)
   double arrived_heading_rad_ = 0;
+  Eigen::Vector2d reference_path_m_ = Eigen::Vector2d::Zero();  ///< follow: the schedule's path, start frame
+  double last_command_s_ = 0;
   // Measurements.
   Eigen::Vector2d last_m_;
   double path_m_ = 0, speed_lp_mps_ = 0;

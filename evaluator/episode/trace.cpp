@@ -108,6 +108,8 @@ TraceWriter::TraceWriter(std::ostream& out, const EpisodeModel& model)
                          {"cell_m", ground->cell_m},         {"origin_x_m", ground->origin_x_m},
                          {"origin_y_m", ground->origin_y_m}, {"heights_m", ground->heights_m}};
   }
+  if (settings.task.kind != TaskKind::walk)  // what the walk was asked for (none for the straight walk)
+    header["task"] = {{"kind", to_string(settings.task.kind)}, {"arrive_radius_m", settings.task.arrive_radius_m}};
   write_line(header.dump());
 }
 
@@ -138,7 +140,7 @@ void TraceWriter::tick(const EpisodeData& d) {
   const robot_model::SensorReadings& s = d.sensors;
   nlohmann::json sls = nullptr;
   if (d.sls) sls = {{"q", d.sls->gains()}, {"input", d.sls->normalised()}, {"error", d.sls->error()}};
-  write_line(nlohmann::json({{"t", d.time_s},
+  nlohmann::json line({{"t", d.time_s},
                           {"torso_position_m", vec(s.torso_position_m)},
                           {"torso_pitch_rad", s.torso_pitch_rad},
                           {"torso_roll_rad", s.torso_roll_rad},
@@ -151,8 +153,16 @@ void TraceWriter::tick(const EpisodeData& d) {
                           {"key_points_m", where},
                           {"link_poses", link_poses},
                           {"push_force_n", vec(d.push_force_n)},
-                          {"sls", sls}})
-                 .dump());
+                          {"sls", sls}});
+  if (d.task.active()) {  // only with a task: the straight walk's trace stays byte for byte
+    const Eigen::Vector2d reference = d.task.reference_m();
+    line["command"] = {{"stride", d.command.stride},
+                       {"turn_demand_rad_s", d.command.turn_demand_rad_s},
+                       {"heading_ref_rad", d.command.heading_ref_rad},
+                       {"amplitude", d.command.amplitude}};
+    line["reference_m"] = {reference.x(), reference.y()};
+  }
+  write_line(line.dump());
 }
 
 }  // namespace eros::evaluator

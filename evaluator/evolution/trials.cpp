@@ -202,6 +202,7 @@ EpisodeResult aggregate(const std::vector<EpisodeResult>& trials, TrialSettings:
     out.fitness.velocity_shortfall += r.fitness.velocity_shortfall / n;
     out.fitness.heading_change += r.fitness.heading_change / n;
     out.fitness.fall_penalty += r.fitness.fall_penalty / n;
+    if (r.fitness.task) out.fitness.task = out.fitness.task.value_or(0) + *r.fitness.task / n;
     out.mean_velocity_mps += r.mean_velocity_mps / n;
     out.distance_m += r.distance_m / n;
     out.lateral_drift_m += r.lateral_drift_m / n;
