@@ -156,7 +156,8 @@ def replay_data(header, ticks, result, fps=50, title=None, source=None):
                    "heights_m": [_r(h, 4) for h in _flat_heights(terrain)]}
     if result is not None:
         result = {k: v for k, v in result.items() if k not in ("event", "sls")}
-    return {
+    data_task = _task_paths(header, ticks, fps)
+    data = {
         "format": DATA_FORMAT, "version": DATA_VERSION,
         "title": title or "", "source": source or "",
         "model": header.get("model", ""),
@@ -168,3 +169,19 @@ def replay_data(header, ticks, result, fps=50, title=None, source=None):
         "result": result,
         "frames": frames,
     }
+    if data_task is not None:  # only with a task: a straight walk's page stays as it was
+        data["task"] = data_task
+    return data
+
+
+def _task_paths(header, ticks, fps):
+    """With a task (the trace header's `task`): its kind, the arrival radius, and per frame
+    the walked ground track and the task's reference point (the commanded path, or go_to's
+    point), [x, y] in metres. None for the straight walk."""
+    task = header.get("task")
+    if task is None:
+        return None
+    kept = [t for t in decimate(ticks, fps) if "reference_m" in t]
+    return {"kind": task.get("kind", ""), "arrive_radius_m": task.get("arrive_radius_m"),
+            "walked_m": [[_r(t["torso_position_m"][0], 4), _r(t["torso_position_m"][1], 4)] for t in kept],
+            "reference_m": [[_r(t["reference_m"][0], 4), _r(t["reference_m"][1], 4)] for t in kept]}
