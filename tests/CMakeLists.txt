@@ -105,6 +105,12 @@ if(EROS_PYTHON)
   add_test(NAME battery_small
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/battery_check.py $<TARGET_FILE:eros>)
   set_tests_properties(battery_small PROPERTIES LABELS "e2e;slow")
+  # The kept command walker meets the walk-where-told goals on one noise seed (docs/controller.md).
+  add_test(NAME command_check
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/command_check.py
+                   ${PROJECT_SOURCE_DIR}/results/command/command_walker.json --eros $<TARGET_FILE:eros>
+                   --seeds 1 --seed 97000 --threads 2 --require)
+  set_tests_properties(command_check PROPERTIES LABELS e2e)
   # The eros package's client against the binary (and eros.paper's genome against eval's default).
   add_test(NAME client_check
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/client_check.py $<TARGET_FILE:eros>)

@@ -44,7 +44,7 @@ import textwrap
 import time
 
 from eros.client import add_eros_argument, EvalError, RequestError, require_eros, run_eval, Server, ServerError
-from eros.io import read_json_lines
+from eros.io import check_genome_entry, GenomeFileError, read_genome_file, read_json_lines
 from eros.plots.mpl import pyplot
 
 GROUNDS = [("flat", 0.0), ("rough_1cm", 0.01)]
@@ -69,37 +69,19 @@ def merge(base, top):
     return out
 
 
-def is_number(v):
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
 def checked(entry, where):
     """A genome entry {name, genome, episode} checked, or exit 2 naming what is wrong."""
-    if not isinstance(entry, dict):
-        fail(f"{where}: must be a JSON object {{\"name\", \"genome\", \"episode\"}}")
-    unknown = sorted(set(entry) - {"name", "genome", "episode"})
-    if unknown:
-        fail(f"{where}: unknown field(s) {', '.join(unknown)} (expected name, genome, episode)")
-    genome = entry.get("genome")
-    if not (isinstance(genome, list) and genome and all(is_number(g) for g in genome)):
-        fail(f"{where}: 'genome' must be a non-empty list of finite numbers, got {json.dumps(genome)[:80]}")
-    if not isinstance(entry.get("name", ""), str):
-        fail(f"{where}: 'name' must be a string")
-    if not isinstance(entry.get("episode", {}), dict):
-        fail(f"{where}: 'episode' must be a JSON object of episode settings")
-    return {"name": entry.get("name") or os.path.splitext(os.path.basename(where))[0],
-            "genome": [float(g) for g in genome], "episode": entry.get("episode", {})}
+    try:
+        return check_genome_entry(entry, where)
+    except GenomeFileError as e:
+        fail(str(e))
 
 
 def genome_file(path):
     try:
-        with open(path, encoding="utf-8") as f:
-            entry = json.load(f)
-    except OSError as e:
-        fail(f"{path}: cannot read: {e.strerror}")
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        fail(f"{path}: not JSON: {e}")
-    return checked(entry, path)
+        return read_genome_file(path)
+    except GenomeFileError as e:
+        fail(str(e))
 
 
 def events_genome(path):
@@ -352,7 +334,7 @@ def main():
         if seen[g["name"]] > 1:
             g["name"] += f" ({seen[g['name']]})"
         g["seconds"] = a.seconds if a.seconds is not None else setting(g["episode"], "seconds", defaults)
-        if not is_number(g["seconds"]):
+        if not (isinstance(g["seconds"], (int, float)) and not isinstance(g["seconds"], bool) and math.isfinite(g["seconds"])):
             fail(f"genome '{g['name']}': its episode 'seconds' is not a number")
         if g["seconds"] - PUSH_DURATION_S < a.push_start:
             print(f"battery: warning: genome '{g['name']}': {g['seconds']:g} s episodes end before the pushes "
