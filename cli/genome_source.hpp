@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluator/episode/episode.hpp"
+#include "evaluator/episode/episode_settings.hpp"
 
 namespace eros::cli {
 

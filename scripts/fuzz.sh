@@ -1,19 +1,38 @@
 #!/usr/bin/env bash
-# Builds the request parser's libFuzzer target with clang (build-fuzz/) and fuzzes it for
-# SECONDS (default 60), starting from tests/fuzz/corpus (copied: the repository's corpus
-# stays as it is). A crash leaves its input in build-fuzz/ and exits non-zero.
-#   scripts/fuzz.sh [SECONDS]
+# Builds the libFuzzer targets of the readers of outside input with clang (build-fuzz/) and
+# fuzzes each for SECONDS (default 60), starting from its corpus in tests/fuzz/corpus/NAME
+# (copied: the repository's corpus stays as it is): the server's requests (request_parser),
+# episode settings (settings), evolve configs (config), checkpoints (checkpoint), genome and
+# events files of `eros eval` (genome_source). A crash, leak or hang leaves its input in
+# build-fuzz/ and exits non-zero. Each target's last line of statistics (runs, corpus) is
+# printed.
+#   scripts/fuzz.sh [SECONDS] [NAME...]       (default: every target)
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 eros_usage "$0" "$@"
 seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(request_parser settings config checkpoint genome_source)
 eros_install_packages
 eros_install_packages clang libclang-rt-14-dev
 dir="$EROS_ROOT/build-fuzz"
 CXX=clang++ cmake -S "$EROS_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEROS_FUZZ=ON -DEROS_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" --target fuzz_request_parser -j "$(nproc)"
-rm -rf "$dir/corpus"
-cp -r "$EROS_ROOT/tests/fuzz/corpus" "$dir/corpus"
+cmake --build "$dir" $(printf -- '--target fuzz_%s ' "${targets[@]}") -j "$(nproc)"
 cd "$dir"
-./evaluator/server/fuzz_request_parser -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
-  -dict="$EROS_ROOT/tests/fuzz/request.dict" -print_final_stats=1 corpus
+for name in "${targets[@]}"; do
+  dict="$EROS_ROOT/tests/fuzz/readers.dict"
+  [ "$name" = request_parser ] && dict="$EROS_ROOT/tests/fuzz/request.dict"
+  rm -rf "corpus/$name"
+  mkdir -p corpus
+  cp -r "$EROS_ROOT/tests/fuzz/corpus/$name" "corpus/$name"
+  echo "fuzz: $name for ${seconds} s"
+  ./fuzz/"fuzz_$name" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
+    -dict="$dict" -print_final_stats=1 "corpus/$name" 2>"fuzz_$name.log" || {
+    tail -40 "fuzz_$name.log" >&2
+    echo "fuzz: $name found a failure; its input is in $dir" >&2
+    exit 1
+  }
+  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "fuzz_$name.log" | tr '\n' ' '
+  echo "corpus: $(ls "corpus/$name" | wc -l) inputs"
+done
