@@ -52,7 +52,9 @@ std::size_t registered() {
 Json changed(const Json& j) {
   if (j.is_object()) {
     Json out = Json::object();
-    for (const auto& [key, value] : j.items()) out[key] = changed(value);
+    for (const auto& [key, value] : j.items())  // task.schedule is a list of its own kind
+      out[key] = key == "schedule" ? Json::parse(R"([{"start_s": 0, "forward_mps": 0.2, "turn_rate_rad_s": 0.1}])")
+                                   : changed(value);
     return out;
   }
   if (j.is_boolean()) return !j.get<bool>();
@@ -62,6 +64,7 @@ Json changed(const Json& j) {
   if (j == "motor" || j == "servo") return "pd";
   if (j == "sequential_impulse") return "joint_space";
   if (j == "joint_space") return "sequential_impulse";
+  if (j == "walk") return "go_to";
   throw std::logic_error("a settings leaf of an unknown kind: " + j.dump());
 }
 
@@ -86,6 +89,7 @@ TEST_CASE("settings: every member of every settings struct is in the registry") 
   CHECK(registered<evaluator::GeneRange>() == member_count<evaluator::GeneRange>());
   CHECK(registered<evaluator::StabilitySettings>() == member_count<evaluator::StabilitySettings>());
   CHECK(registered<evaluator::DisturbanceSettings>() == member_count<evaluator::DisturbanceSettings>());
+  CHECK(registered<evaluator::TaskSettings>() == member_count<evaluator::TaskSettings>());
   CHECK(registered<evaluator::EpisodeSettings>() == member_count<evaluator::EpisodeSettings>());
   // The counter itself counts: a struct of four numbers has four members.
   CHECK(member_count<eros::cpg::MatsuokaParameters>() == 4);

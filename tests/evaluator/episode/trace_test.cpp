@@ -88,11 +88,12 @@ TEST_CASE("trace: the header and every tick have exactly the fields docs/events.
   }
   REQUIRE(documented.count("trace_header") == 1);
   REQUIRE(documented.count("a tick") == 1);
-  for (const double roughness_m : {0.0, 0.005}) {
-    INFO("roughness " << roughness_m);
+  for (const auto& [roughness_m, task] : {std::pair{0.0, false}, std::pair{0.005, false}, std::pair{0.0, true}}) {
+    INFO("roughness " << roughness_m << ", task " << task);
     evaluator::EpisodeSettings settings;
     settings.seconds = 0.1;
     settings.terrain.roughness_m = roughness_m;
+    if (task) settings.task.kind = evaluator::TaskKind::go_to;
     const evaluator::EpisodeModel model(test::eros_model(), settings);
     std::ostringstream out;
     evaluator::TraceWriter writer(out, model);
@@ -107,6 +108,10 @@ TEST_CASE("trace: the header and every tick have exactly the fields docs/events.
       for (const auto& [key, value] : j.items()) keys.insert(key);
       std::set<std::string> expected = documented[count == 0 ? "trace_header" : "a tick"];
       if (count == 0 && roughness_m == 0) expected.erase("terrain");  // only on uneven ground
+      if (!task) {  // only with a task
+        expected.erase(count == 0 ? "task" : "command");
+        expected.erase("reference_m");
+      }
       CHECK(keys == expected);
       ++count;
     }

@@ -80,7 +80,7 @@ TEST_CASE("events follow the documented shape: run, evaluations, generations, do
 TEST_CASE("every event has exactly the fields docs/events.md documents") {
   const Dir dir("eros_evolution_test");
   // Parse the doc's tables: "### kind" then rows "| field | type | meaning |".
-  std::map<std::string, std::set<std::string>> documented, optional;
+  std::map<std::string, std::set<std::string>> documented, optional, with_task;
   std::ifstream doc(EROS_SOURCE_DIR "/docs/events.md");
   REQUIRE(doc);
   std::string line, kind;
@@ -92,11 +92,13 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
       if (field != "field" && field.find("---") == std::string::npos) {
         documented[kind].insert(field);
         if (line.find("(only with trials)") != std::string::npos) optional[kind].insert(field);
+        if (line.find("(only with a task") != std::string::npos) with_task[kind].insert(field);
       }
     }
   }
   REQUIRE(documented.size() == 5);  // run, evaluation, reevaluation, generation, done
   REQUIRE(optional["evaluation"] == std::set<std::string>{"aggregate", "trials"});
+  REQUIRE(with_task["evaluation"] == std::set<std::string>{"task"});  // these evolutions have none
   for (const bool with_trials : {false, true}) {
     INFO("with trials: " << with_trials);
     const std::string path = dir.file(with_trials ? "trials.jsonl" : "fields.jsonl");
@@ -116,6 +118,7 @@ TEST_CASE("every event has exactly the fields docs/events.md documents") {
       std::set<std::string> expected = documented[kind];
       if (!with_trials)
         for (const auto& field : optional[kind]) expected.erase(field);
+      for (const auto& field : with_task[kind]) expected.erase(field);
       CHECK(keys == expected);
       ++seen[kind];
     }
