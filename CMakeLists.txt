@@ -11,13 +11,21 @@ endif()
 
 option(EROS_DOUBLE_PRECISION "Link Bullet's float64 build (BT_USE_DOUBLE_PRECISION)" ON)
 option(EROS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(EROS_TSAN "Build with ThreadSanitizer (the threaded tests: scripts/test.sh --tsan)" OFF)
 option(EROS_BUILD_TESTS "Build the Catch2 tests" ON)
 option(EROS_FUZZ "Build the libFuzzer targets of the readers of outside input (clang; tests/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(EROS_SANITIZE AND EROS_TSAN)
+  message(FATAL_ERROR "EROS_SANITIZE and EROS_TSAN cannot be combined: build them in two trees")
+endif()
 if(EROS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(EROS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Debian's BulletConfig.cmake holds relative include paths; pkg-config works.
