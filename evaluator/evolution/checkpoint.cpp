@@ -76,6 +76,43 @@ std::string write_checkpoint(const std::string& path, const nlohmann::json& chec
   return why;
 }
 
+Checkpoint checkpoint_from_json(const nlohmann::json& checkpoint) {
+  const auto refuse = [](const std::string& why) { return CheckpointError(why); };
+  if (!checkpoint.is_object()) throw refuse("it is not a JSON object");
+  if (checkpoint.value("schema", -1) != kCheckpointSchema)
+    throw refuse("schema " + checkpoint.value("schema", nlohmann::json(nullptr)).dump() + ", this eros reads schema " +
+                 std::to_string(kCheckpointSchema));
+  if (checkpoint.value("checksum", std::string()) != checkpoint_checksum(checkpoint))
+    throw refuse("its checksum does not match its content (cut or edited)");
+  Checkpoint out;
+  out.settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
+  const EvolutionSettings& settings = out.settings;
+  if (const std::string why = validate(settings); !why.empty()) throw refuse("its settings: " + why);
+  const WalkingProblem problem(settings.episode.genes);
+  std::vector<std::unique_ptr<ga::Optimiser>>& runs = out.runs;
+  for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::optimiser_from_json(state));
+  if (static_cast<int>(runs.size()) != settings.runs) throw refuse("its runs do not match its settings");
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    if (runs[r]->seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
+    if (std::string(runs[r]->algorithm()) != to_string(settings.algorithm))
+      throw refuse("run " + std::to_string(r) + " is of algorithm " + runs[r]->algorithm() + ", the evolution's is " +
+                   to_string(settings.algorithm));
+    if (runs[r]->to_json().at("settings") != optimiser_settings(settings) ||
+        runs[r]->bounds().lower != problem.bounds().lower || runs[r]->bounds().upper != problem.bounds().upper)
+      throw refuse("run " + std::to_string(r) + " has other GA settings or gene bounds than the evolution's");
+  }
+  for (const auto& run : checkpoint.at("details")) {
+    MemberDetails d;
+    for (const auto& [id, value] : run.items()) d[std::stoll(id)] = value;
+    out.details.push_back(std::move(d));
+  }
+  if (out.details.size() != runs.size()) throw refuse("its details do not match its runs");
+  if (!checkpoint.at("events_bytes").is_number_unsigned()) throw refuse("events_bytes is not a byte count");
+  out.events_bytes = checkpoint.at("events_bytes").get<std::uint64_t>();
+  (void)checkpoint.at("events_fnv1a").get<std::string>();  // checked against the events file by read_checkpoint
+  return out;
+}
+
 Checkpoint read_checkpoint(const std::string& events_path) {
   const std::string path = checkpoint_path(events_path);
   std::ifstream file(path);
@@ -85,38 +122,13 @@ Checkpoint read_checkpoint(const std::string& events_path) {
   };
   try {
     const nlohmann::json checkpoint = nlohmann::json::parse(file);
-    if (!checkpoint.is_object()) throw refuse("it is not a JSON object");
-    if (checkpoint.value("schema", -1) != kCheckpointSchema)
-      throw refuse("schema " + checkpoint.value("schema", nlohmann::json(nullptr)).dump() + ", this eros reads schema " +
-                   std::to_string(kCheckpointSchema));
-    if (checkpoint.value("checksum", std::string()) != checkpoint_checksum(checkpoint))
-      throw refuse("its checksum does not match its content (cut or edited)");
     Checkpoint out;
-    out.settings = apply_config(EvolutionSettings{}, checkpoint.at("settings"));
-    const EvolutionSettings& settings = out.settings;
-    if (const std::string why = validate(settings); !why.empty()) throw refuse("its settings: " + why);
-    const WalkingProblem problem(settings.episode.genes);
-    std::vector<std::unique_ptr<ga::Optimiser>>& runs = out.runs;
-    for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::optimiser_from_json(state));
-    if (static_cast<int>(runs.size()) != settings.runs) throw refuse("its runs do not match its settings");
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      if (runs[r]->seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
-      if (std::string(runs[r]->algorithm()) != to_string(settings.algorithm))
-        throw refuse("run " + std::to_string(r) + " is of algorithm " + runs[r]->algorithm() + ", the evolution's is " +
-                     to_string(settings.algorithm));
-      if (runs[r]->to_json().at("settings") != optimiser_settings(settings) ||
-          runs[r]->bounds().lower != problem.bounds().lower || runs[r]->bounds().upper != problem.bounds().upper)
-        throw refuse("run " + std::to_string(r) + " has other GA settings or gene bounds than the evolution's");
+    try {
+      out = checkpoint_from_json(checkpoint);
+    } catch (const CheckpointError& e) {
+      throw refuse(e.what());
     }
-    for (const auto& run : checkpoint.at("details")) {
-      MemberDetails d;
-      for (const auto& [id, value] : run.items()) d[std::stoll(id)] = value;
-      out.details.push_back(std::move(d));
-    }
-    if (out.details.size() != runs.size()) throw refuse("its details do not match its runs");
     // The events file must begin with exactly the bytes the checkpoint saw.
-    if (!checkpoint.at("events_bytes").is_number_unsigned()) throw refuse("events_bytes is not a byte count");
-    out.events_bytes = checkpoint.at("events_bytes").get<std::uint64_t>();
     std::error_code error;
     const auto size = std::filesystem::file_size(events_path, error);
     if (error) throw refuse("cannot read the events file '" + events_path + "': " + error.message());

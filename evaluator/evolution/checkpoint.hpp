@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,16 @@ nlohmann::json checkpoint_json(const EvolutionSettings& settings, const std::vec
 /// or a resume after SIGKILL, sees the old one or the new one. Returns why it failed, empty
 /// when it was written.
 std::string write_checkpoint(const std::string& path, const nlohmann::json& checkpoint);
+/// A checkpoint's content that cannot be used: the message says why.
+class CheckpointError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+/// The checkpoint's content verified apart from the events file: its schema and checksum,
+/// the settings, every optimiser state against them, the details. Throws CheckpointError,
+/// or nlohmann::json::exception, std::invalid_argument or std::out_of_range from a field
+/// of the wrong shape; events_hash is left for read_checkpoint to fill from the events file.
+Checkpoint checkpoint_from_json(const nlohmann::json& checkpoint);
 /// Reads the checkpoint of `events_path` and verifies it whole: its schema and checksum,
 /// every optimiser state against the settings, and that the events file begins with the
 /// bytes it recorded. Throws std::runtime_error naming what is wrong; reads only.
