@@ -125,7 +125,7 @@ void step_physics(const EpisodeModel& model, EpisodeData& d) {
   sums.rms_roll_rate_rad_s += std::pow(s.torso_angular_velocity_rad_s.x(), 2);
   ++d.measured_ticks;
   d.fall_recorder.record(d.sim_seconds, s);
-  if (d.task.active()) d.task.record(d.sim_seconds, model.tick_s(), s);
+  if (d.task.active()) d.task.record(d.sim_seconds, model.tick_s(), s, yaw_change);
   // Heights above the ground under the torso: on a slope or bumps the absolute z says nothing.
   const double torso_height_m =
       s.torso_position_m.z() - d.world.ground_height_m(s.torso_position_m.x(), s.torso_position_m.y());
@@ -156,17 +156,10 @@ EpisodeResult result_of(const EpisodeModel& model, const EpisodeData& d) {
                           std::sqrt(sums.rms_pitch_rate_rad_s / n), std::sqrt(sums.rms_roll_rate_rad_s / n)};
   }
   if (d.sls) result.sls = SlsOutcome{d.sls->gains(), d.sls->mean_error(), d.sls->learning_steps()};
-  result.fitness = result.valid ? d.fitness.finish(result.distance_m, result.fell, result.sim_seconds)
+  if (d.task.active()) result.task = d.task.finish(settings.seconds);
+  result.fitness = result.valid ? d.fitness.finish(result.distance_m, result.fell, result.sim_seconds,
+                                                   result.task ? std::optional<double>(result.task->cost) : std::nullopt)
                                 : FitnessAccumulator::worst(settings.fitness, settings.fall.max_tilt_rad);
-  if (d.task.active()) {  // Eq. C7: the task's cost in place of the straight walk's speed and heading terms
-    result.task = d.task.finish(settings.seconds);
-    if (result.valid) {
-      Fitness& f = result.fitness;
-      const FitnessWeights& w = settings.fitness.weights;
-      f.task = result.task->cost;
-      f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + *f.task + f.fall_penalty;
-    }
-  }
   return result;
 }
 

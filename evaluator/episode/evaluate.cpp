@@ -2,18 +2,13 @@
 
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <string>
 
 #include "evaluator/episode/genome_settings.hpp"
+#include "evaluator/episode/trace.hpp"
 
 namespace eros::evaluator {
 namespace {
-
-// What the hooks throw must reach the caller; everything else becomes an invalid result.
-struct HookFailed {
-  std::exception_ptr error;
-};
 
 EpisodeResult invalid_result(const EpisodeSettings& settings, const Genome& genome, std::string reason) {
   EpisodeResult result;
@@ -33,24 +28,9 @@ GenomeEvaluation evaluate_genome(const robot_model::RobotModel& robot, const Epi
   std::optional<EpisodeModel> episode;
   try {
     episode.emplace(robot, settings_for(settings, genome));  // its extra genes set their settings
-    TraceSink sink;
-    if (hooks.trace) {
-      try {
-        sink = hooks.trace(*episode);
-      } catch (...) {
-        throw HookFailed{std::current_exception()};
-      }
-    }
-    const TraceSink guarded = !sink ? TraceSink{} : [&sink](const EpisodeData& data) {
-      try {
-        sink(data);
-      } catch (...) {
-        throw HookFailed{std::current_exception()};
-      }
-    };
-    out.result = run_episode(*episode, genome, guarded);
-  } catch (const HookFailed& failed) {
-    std::rethrow_exception(failed.error);
+    out.result = run_episode(*episode, genome, hooks.trace ? hooks.trace(*episode) : TraceSink{});
+  } catch (const TraceWriteFailed&) {
+    throw;  // the caller's trace, not the genome: the caller says what became of the file
   } catch (const std::exception& e) {
     out.result = invalid_result(settings, genome, std::string("evaluation failed: ") + e.what());
   }

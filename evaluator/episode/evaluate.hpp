@@ -28,8 +28,8 @@ struct EvaluationHooks {
 
 /// Never throws for a genome or settings the episode cannot take, or a bug inside it: that
 /// becomes an invalid result with the worst fitness ("evaluation failed: ..."), and so does a
-/// non-finite fitness, so that an optimiser never sees a NaN. What the hooks throw (a trace
-/// that cannot be written) passes through.
+/// non-finite fitness, so that an optimiser never sees a NaN. A trace that cannot be written
+/// (TraceWriteFailed, from the hooks) passes through.
 GenomeEvaluation evaluate_genome(const robot_model::RobotModel& robot, const EpisodeSettings& settings,
                                  const Genome& genome, const EvaluationHooks& hooks = {});
 

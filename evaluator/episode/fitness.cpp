@@ -27,7 +27,8 @@ void FitnessAccumulator::add_tick(double dt_s, double pitch_rad, double roll_rad
   yaw_integral_ += std::abs(yaw_change_rad);
 }
 
-Fitness FitnessAccumulator::finish(double forward_distance_m, bool fell, double elapsed_s) const {
+Fitness FitnessAccumulator::finish(double forward_distance_m, bool fell, double elapsed_s,
+                                   std::optional<double> task_cost) const {
   Fitness f;
   // After a fall the rest of the planned time counts at the fall threshold: an earlier fall is worse.
   const double remaining_s = std::max(0.0, planned_s_ - elapsed_s);
@@ -43,8 +44,13 @@ Fitness FitnessAccumulator::finish(double forward_distance_m, bool fell, double 
   f.fall_penalty = fell ? full_penalty : 0.0;
   if (!fell && settings_.min_velocity_mps > 0 && mean_velocity < settings_.min_velocity_mps)
     f.fall_penalty = full_penalty * (1 - std::max(0.0, mean_velocity) / settings_.min_velocity_mps);
-  f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + w.velocity * f.velocity_shortfall +  // Eq. (10)
-            w.heading_change * f.heading_change + f.fall_penalty;
+  if (task_cost) {  // Eq. C7: a task chooses the direction, its cost replaces the speed and heading terms
+    f.task = task_cost;
+    f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + *task_cost + f.fall_penalty;
+  } else {
+    f.total = w.tilt_pitch * f.tilt_pitch + w.tilt_roll * f.tilt_roll + w.velocity * f.velocity_shortfall +  // Eq. (10)
+              w.heading_change * f.heading_change + f.fall_penalty;
+  }
   return f;
 }
 

@@ -51,7 +51,9 @@ class FitnessAccumulator {
   FitnessAccumulator(const FitnessSettings& settings, double planned_seconds, double fallen_tilt_rad);
   void add_tick(double dt_s, double pitch_rad, double roll_rad, double yaw_change_rad);
   /// `forward_distance_m` over the episode; `fell` at `elapsed_s` (elapsed = planned if not).
-  Fitness finish(double forward_distance_m, bool fell, double elapsed_s) const;
+  /// With a task's cost (task.hpp), the total takes it in place of the speed and heading
+  /// terms (Eq. C7); without, Eq. 10.
+  Fitness finish(double forward_distance_m, bool fell, double elapsed_s, std::optional<double> task_cost = {}) const;
   /// For invalid (diverged) results: total = kInvalidFitness.
   static Fitness worst(const FitnessSettings& settings, double fallen_tilt_rad);
 

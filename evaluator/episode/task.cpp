@@ -80,7 +80,7 @@ TaskTracker::TaskTracker(const TaskSettings& task, const robot_model::SensorRead
       start_m_(start.torso_position_m.x(), start.torso_position_m.y()),
       measure_from_s_(measure_from_s),
       seen_heading_{start.torso_yaw_rad, start.torso_yaw_rad},
-      true_heading_{start.torso_yaw_rad, start.torso_yaw_rad},
+      true_heading_rad_(start.torso_yaw_rad),
       last_m_(Eigen::Vector2d::Zero()) {}
 
 Eigen::Vector2d TaskTracker::position_of(const robot_model::SensorReadings& s) const {
@@ -116,12 +116,12 @@ cpg::WalkCommand TaskTracker::command(double time_s, const robot_model::SensorRe
   return {std::min(stride, task_.max_stride), turn(task_.heading_gain_per_s * error), heading + error, 1};
 }
 
-void TaskTracker::record(double time_s, double tick_s, const robot_model::SensorReadings& truth) {
-  true_heading_.update(truth.torso_yaw_rad);
+void TaskTracker::record(double time_s, double tick_s, const robot_model::SensorReadings& truth, double yaw_change_rad) {
+  true_heading_rad_ += yaw_change_rad;
   const Eigen::Vector2d here = position_of(truth);
   path_m_ += (here - last_m_).norm();
   last_m_ = here;
-  const double heading = true_heading_.rad;
+  const double heading = true_heading_rad_;
   const double forward_mps = truth.torso_velocity_mps.x() * std::cos(heading) + truth.torso_velocity_mps.y() * std::sin(heading);
   speed_lp_mps_ += tick_s / (1.0 + tick_s) * (forward_mps - speed_lp_mps_);  // 1 s low-pass: the step's surge averaged out
   if (task_.kind == TaskKind::go_to && !arrival_s_ &&
@@ -144,7 +144,7 @@ TaskOutcome TaskTracker::finish(double planned_s) const {
   TaskOutcome out;
   out.kind = task_.kind;
   out.path_length_m = path_m_;
-  out.final_heading_rad = true_heading_.rad;
+  out.final_heading_rad = true_heading_rad_;
   out.final_x_m = last_m_.x();
   out.final_y_m = last_m_.y();
   if (task_.kind == TaskKind::follow) {  // Eq. C3
@@ -156,7 +156,7 @@ TaskOutcome TaskTracker::finish(double planned_s) const {
     out.distance_left_m = (Eigen::Vector2d(task_.target_x_m, task_.target_y_m) - last_m_).norm();
     out.arrival_time_s = arrival_s_;
     const double bearing = std::atan2(task_.target_y_m, task_.target_x_m);
-    out.arrival_heading_error_rad = wrapped((arrival_s_ ? arrival_heading_rad_ : true_heading_.rad) - bearing);
+    out.arrival_heading_error_rad = wrapped((arrival_s_ ? arrival_heading_rad_ : true_heading_rad_) - bearing);
     out.cost = task_.distance_weight * out.distance_left_m + task_.time_weight * arrival_s_.value_or(planned_s) / planned_s +
                task_.heading_error_weight * std::abs(out.arrival_heading_error_rad);
   }

@@ -42,15 +42,13 @@ class TaskTracker {
   bool active() const { return task_.kind != TaskKind::walk; }
   /// The command of the tick starting at `time_s`, from what the controller reads.
   cpg::WalkCommand command(double time_s, const robot_model::SensorReadings& seen);
-  /// Measures the tick that ended at `time_s` (true readings).
-  void record(double time_s, double tick_s, const robot_model::SensorReadings& truth);
+  /// Measures the tick that ended at `time_s` (true readings; `yaw_change_rad`, unwrapped,
+  /// since the last tick: the episode's own, which its fitness also takes).
+  void record(double time_s, double tick_s, const robot_model::SensorReadings& truth, double yaw_change_rad);
   TaskOutcome finish(double planned_s) const;
   /// Where the task wants the torso now, in the world (m): on a schedule, its path so far
   /// (the commanded speed along the commanded heading from the start); go_to: the point.
   Eigen::Vector2d reference_m() const;
-  /// Where it started, in the world (m).
-  const Eigen::Vector2d& start_m() const { return start_m_; }
-  const TaskSettings& settings() const { return task_; }
 
  private:
   struct Heading {  // an unwrapped heading from wrapped yaw readings
@@ -62,7 +60,8 @@ class TaskTracker {
   TaskSettings task_;
   Eigen::Vector2d start_m_;
   double measure_from_s_;
-  Heading seen_heading_, true_heading_;
+  Heading seen_heading_;         ///< from what the controller reads (noise and all)
+  double true_heading_rad_ = 0;  ///< from the true readings, unwrapped from the start
   std::optional<double> arrived_seen_s_;  ///< the guidance's own view: when it got there (then it stops)
   double arrived_heading_rad_ = 0;
   Eigen::Vector2d reference_path_m_ = Eigen::Vector2d::Zero();  ///< follow: the schedule's path, start frame

@@ -87,7 +87,7 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   state.pitch_rate_rad_s += alpha * (sensors.torso_angular_velocity_rad_s.y() - state.pitch_rate_rad_s);
   out.assign(model_.joints().size(), 0.0);
   const bool commanded = command.active();  // when not, the straight walk's code alone: bit for bit
-  const double a = commanded ? ramp(time_s) * command.amplitude : ramp(time_s);
+  const double a = ramp(time_s) * command.amplitude;  // amplitude 1 by default: exactly the ramp
   auto theta = [&](int n) { return a * cpg.joint_signal(n); };
   const double pitch_feedback = d.hip_pitch_per_torso_pitch * sensors.torso_pitch_rad +
                                 d.hip_pitch_per_torso_pitch_rate * state.pitch_rate_rad_s;
@@ -96,12 +96,11 @@ void WalkingController::targets(double time_s, double tick_s, const MatsuokaStat
   const double u = command.turn_demand_rad_s;
   for (const auto& [hip, knee, ankle] : {std::array{kHipPitchR, kKneeR, kAnklePitchR},
                                         std::array{kHipPitchL, kKneeL, kAnklePitchL}}) {
-    double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * theta(hip);
-    if (commanded) {  // Eq. C5: the stride, longer on the outside of the turn (a left turn: u > 0, the right leg)
-      const double outer = hip == kHipPitchR ? 1.0 : -1.0;
-      const double stride = std::max(0.0, command.stride * (1 + outer * d.stride_per_turn_rate * u));
-      hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * stride * theta(hip);
-    }
+    // Eq. C5: the stride, longer on the outside of a turn (a left turn, u > 0: the right leg); 1
+    // without a command, which leaves the product exact.
+    const double outer = hip == kHipPitchR ? 1.0 : -1.0;
+    const double stride = commanded ? std::max(0.0, command.stride * (1 + outer * d.stride_per_turn_rate * u)) : 1.0;
+    double hip_pitch = d.hip_pitch_posture_rad + d.hip_pitch_gain * stride * theta(hip);
     double knee_angle = d.knee_posture_rad + d.knee_gain * theta(knee);
     if (d.swing_lift_rad > 0) {  // skipped at 0, so the default walk stays bit for bit the same
       const double lift_rad = d.swing_lift_rad * swing_share(theta(knee));

@@ -6,6 +6,7 @@
 
 #include "evaluator/episode/evaluate.hpp"
 #include "evaluator/episode/genome_settings.hpp"
+#include "evaluator/episode/trace.hpp"
 #include "tests/test_support.hpp"
 
 namespace evaluator = eros::evaluator;
@@ -52,7 +53,7 @@ TEST_CASE("evaluate_genome turns a genome the episode cannot take into the worst
   CHECK_FALSE(got.cpg);
 }
 
-TEST_CASE("evaluate_genome's hooks see every tick and the end, and what they throw passes through", "[episode][evaluate]") {
+TEST_CASE("evaluate_genome's hooks see every tick and the end, and a failed trace write passes through", "[episode][evaluate]") {
   const evaluator::EpisodeSettings settings = short_walk();
   const evaluator::Genome genome = evaluator::default_genome(settings);
   long long ticks = 0, planned = 0;
@@ -73,7 +74,7 @@ TEST_CASE("evaluate_genome's hooks see every tick and the end, and what they thr
 
   hooks.trace = [](const evaluator::EpisodeModel&) -> evaluator::TraceSink {
     return [](const evaluator::EpisodeData& data) {
-      if (data.tick == 10) throw std::invalid_argument("the disk is full");
+      if (data.tick == 10) throw evaluator::TraceWriteFailed("the disk is full");
     };
   };
   CHECK_THROWS_WITH(evaluator::evaluate_genome(eros::test::eros_model(), settings, genome, hooks), "the disk is full");
