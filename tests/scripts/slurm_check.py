@@ -117,7 +117,7 @@ def check_sweep(eros, work):
 
 
 SLURM_CONF = """ClusterName=erostest
-SlurmctldHost=localhost
+SlurmctldHost=localhost(127.0.0.1)
 SlurmctldPort={ctld_port}
 SlurmdPort={slurmd_port}
 SlurmUser=root
@@ -141,7 +141,7 @@ SlurmdLogFile={dir}/slurmd.log
 JobCompType=jobcomp/none
 JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
-NodeName=localhost CPUs={cpus} State=UNKNOWN
+NodeName=localhost NodeAddr=127.0.0.1 NodeHostname=localhost CPUs={cpus} State=UNKNOWN
 PartitionName=test Nodes=localhost Default=YES MaxTime=INFINITE State=UP OverSubscribe=YES
 """
 
@@ -172,9 +172,11 @@ def wait_until(condition, seconds, what, cluster=None, job=None):
         if cluster is not None:
             if job is not None:
                 detail += "\n" + cluster.run(["scontrol", "show", "job", str(job)]).stdout
-            log = os.path.join(cluster.folder, "slurmctld.log")
-            if os.path.exists(log):
-                detail += "\nslurmctld.log ends:\n" + "".join(open(log).readlines()[-25:])
+            detail += "\n" + cluster.run(["sinfo", "-N", "-l"]).stdout
+            for name in ("slurmctld.log", "slurmd.log"):
+                log = os.path.join(cluster.folder, name)
+                if os.path.exists(log):
+                    detail += f"\n{name} ends:\n" + "".join(open(log).readlines()[-25:])
         fail(f"real Slurm: {why}{detail}")
     checklib.wait_for(condition, seconds, what, why_not, poll_s=0.2)
 
@@ -200,8 +202,10 @@ class Cluster:
                     f"--seed-file={folder}/munged.seed"])
         wait_until(lambda: os.path.exists(f"{folder}/munge.socket"), 30, "munged")
         self.start(["slurmctld", "-D", "-f", conf])
-        self.start(["slurmd", "-D", "-f", conf])
-        wait_until(lambda: self.run(["sinfo", "-h", "-o", "%T"]).stdout.strip() == "idle", 60, "an idle node")
+        # The node's name and address given outright: a host name that does not resolve would
+        # cost the daemons DNS timeouts (10 s here, more where the resolver does not answer).
+        self.start(["slurmd", "-D", "-N", "localhost", "-f", conf])
+        wait_until(lambda: self.run(["sinfo", "-h", "-o", "%T"]).stdout.strip() == "idle", 180, "an idle node", self)
 
     def start(self, command):
         log = open(os.path.join(self.folder, os.path.basename(command[0]) + ".out"), "w")
