@@ -90,8 +90,18 @@ Checkpoint checkpoint_from_json(const nlohmann::json& checkpoint) {
   if (const std::string why = validate(settings); !why.empty()) throw refuse("its settings: " + why);
   const WalkingProblem problem(settings.episode.genes);
   std::vector<std::unique_ptr<ga::Optimiser>>& runs = out.runs;
-  for (const auto& state : checkpoint.at("runs")) runs.push_back(ga::optimiser_from_json(state));
-  if (static_cast<int>(runs.size()) != settings.runs) throw refuse("its runs do not match its settings");
+  const nlohmann::json& states = checkpoint.at("runs");
+  if (!states.is_array() || static_cast<int>(states.size()) != settings.runs)
+    throw refuse("its runs do not match its settings");
+  const nlohmann::json lower = problem.bounds().lower, upper = problem.bounds().upper;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    // The gene bounds compared before a state is built: a foreign dimension would cost CMA-ES an
+    // n x n eigendecomposition first (n up to 1000) only to be refused.
+    if (!states[r].is_object() || states[r].value("lower", nlohmann::json()) != lower ||
+        states[r].value("upper", nlohmann::json()) != upper)
+      throw refuse("run " + std::to_string(r) + " has other gene bounds than the evolution's");
+    runs.push_back(ga::optimiser_from_json(states[r]));
+  }
   for (std::size_t r = 0; r < runs.size(); ++r) {
     if (runs[r]->seed() != settings.seed + r) throw refuse("run " + std::to_string(r) + " has another seed");
     if (std::string(runs[r]->algorithm()) != to_string(settings.algorithm))

@@ -90,6 +90,14 @@ TEST_CASE("checkpoint: every corruption is refused, naming it, and changes no by
       {edit([](Json& c) { c["runs"][0]["settings"]["population"] = 5; }), "do not match generation 2"},
       {edit([](Json& c) { c["runs"][0]["settings"]["blx_alpha"] = 0.25; }), "other GA settings or gene bounds"},
       {edit([](Json& c) { c["settings"]["runs"] = 2; }), "its runs do not match its settings"},
+      {edit([](Json& c) { c["runs"] = Json::object(); }), "its runs do not match its settings"},
+      {edit([](Json& c) {  // a CMA-ES of 1000 genes: refused on its bounds, before its 1000 x 1000 state is built
+         c["runs"][0]["algorithm"] = "cmaes";
+         c["runs"][0]["lower"] = std::vector<double>(1000, 0.0);
+         c["runs"][0]["upper"] = std::vector<double>(1000, 1.0);
+       }),
+       "run 0 has other gene bounds than the evolution's"},
+      {edit([](Json& c) { c["runs"][0].erase("upper"); }), "run 0 has other gene bounds"},
       {foreign, "does not begin with the events it recorded"},
   };
   for (const auto& [text, expected] : cases) {
