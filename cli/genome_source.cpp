@@ -1,5 +1,7 @@
 #include "cli/genome_source.hpp"
 
+#include <fstream>
+
 #include <nlohmann/json.hpp>
 
 #include "cli/common.hpp"
@@ -11,10 +13,15 @@ namespace eros::cli {
 // A genome file, {"genome": [...], "episode": {...}} (name and episode optional): its genes,
 // and the episode settings it was made for (its extra genes, say) applied to `settings`.
 std::vector<double> read_genome_file(const std::string& path, evaluator::EpisodeSettings& settings) {
+  return genome_from_text(read_input_file(path, "--genome"), path, settings);
+}
+
+std::vector<double> genome_from_text(const std::string& text, const std::string& path,
+                                     evaluator::EpisodeSettings& settings) {
   const std::string where = "--genome @" + path;
   nlohmann::json file;
   try {
-    file = nlohmann::json::parse(read_input_file(path, "--genome"));
+    file = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(where + ": not valid JSON: " + e.what());
   }
@@ -40,15 +47,23 @@ std::vector<double> read_genome_file(const std::string& path, evaluator::Episode
 
 BestOfRun read_best_of_run(const std::string& events_path, int run, std::optional<int> generation,
                            evaluator::EpisodeSettings& settings) {
-  const std::string where = "--from '" + events_path + "'";
   read_input_file(events_path, "--from");  // exists, a regular file, readable
+  std::ifstream events(events_path, std::ios::binary);
+  if (!events) throw UsageError("--from: the events file '" + events_path + "' cannot be read");
+  return best_of_run_in(events, events_path, run, generation, settings);
+}
+
+BestOfRun best_of_run_in(std::istream& events, const std::string& events_path, int run, std::optional<int> generation,
+                         evaluator::EpisodeSettings& settings) {
+  const std::string where = "--from '" + events_path + "'";
   std::optional<nlohmann::json> run_event, chosen;
   try {
-    evaluator::read_events(events_path, [&](const nlohmann::json& event) {
-      if (!event.is_object() || event.value("run_id", -1) != run) return;
-      const std::string kind = event.value("event", std::string());
+    evaluator::read_events(events, events_path, [&](const nlohmann::json& event) {
+      if (evaluator::integer_field(event, "run_id", -1) != run) return;
+      const std::string kind = evaluator::string_field(event, "event");
       if (kind == "run") run_event = event;
-      if (kind == "generation" && (!generation || event.value("generation", -1) == *generation)) chosen = event;
+      if (kind == "generation" && (!generation || evaluator::integer_field(event, "generation", -1) == *generation))
+        chosen = event;
     });
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--from: ") + e.what() + " (not an eros events file?)");

@@ -3,6 +3,7 @@
 // file, and read back only after verifying all of it (docs/evolution.md).
 
 #include <cstdint>
+#include <iosfwd>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -58,5 +59,10 @@ Checkpoint checkpoint_from_json(const nlohmann::json& checkpoint);
 /// every optimiser state against the settings, and that the events file begins with the
 /// bytes it recorded. Throws std::runtime_error naming what is wrong; reads only.
 Checkpoint read_checkpoint(const std::string& events_path);
+
+/// Killed in generation 0, before the first checkpoint: the settings the events file's run
+/// events restart it with, read from `events` (the file `events_path`) and verified (the run
+/// events agree, no generation finished). Throws std::runtime_error saying why not; reads only.
+EvolutionSettings restart_settings(std::istream& events, const std::string& events_path);
 
 }  // namespace eros::evaluator

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
@@ -129,6 +130,10 @@ nlohmann::json without_timing(nlohmann::json event) {
 void read_events(const std::string& path, const std::function<void(const nlohmann::json&)>& visit) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("the events file '" + path + "' cannot be read");
+  read_events(in, path, visit);
+}
+
+void read_events(std::istream& in, const std::string& path, const std::function<void(const nlohmann::json&)>& visit) {
   std::string line;
   long long number = 0;
   while (std::getline(in, line)) {
@@ -143,6 +148,20 @@ void read_events(const std::string& path, const std::function<void(const nlohman
     }
     visit(event);
   }
+}
+
+std::string string_field(const nlohmann::json& event, const char* key, const std::string& fallback) {
+  if (!event.is_object()) return fallback;
+  const auto it = event.find(key);
+  return it != event.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
+long long integer_field(const nlohmann::json& event, const char* key, long long fallback) {
+  if (!event.is_object()) return fallback;
+  const auto it = event.find(key);
+  if (it == event.end() || !it->is_number_integer()) return fallback;
+  if (it->is_number_unsigned() && it->get<std::uint64_t>() > static_cast<std::uint64_t>(LLONG_MAX)) return fallback;
+  return it->get<long long>();
 }
 
 }  // namespace eros::evaluator

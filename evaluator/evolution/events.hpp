@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -65,6 +66,13 @@ std::string utc_now();
 /// run still being written, or killed): it is left out. Throws std::runtime_error when the
 /// file cannot be read or an earlier line is not JSON (naming the line).
 void read_events(const std::string& path, const std::function<void(const nlohmann::json&)>& visit);
+/// The same over a stream already open (the events file `path`, named in the messages).
+void read_events(std::istream& in, const std::string& path, const std::function<void(const nlohmann::json&)>& visit);
+
+/// A field of an event read without trusting the line (an events file may be edited or
+/// foreign): its value when it is a string (an integer in long long's range), else `fallback`.
+std::string string_field(const nlohmann::json& event, const char* key, const std::string& fallback = {});
+long long integer_field(const nlohmann::json& event, const char* key, long long fallback);
 
 /// Removes the timing fields from an event (recursively), for comparisons.
 nlohmann::json without_timing(nlohmann::json event);

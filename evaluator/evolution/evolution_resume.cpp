@@ -1,14 +1,14 @@
 // Resuming an evolution: from its verified checkpoint, or, killed before the first one, from
 // its run events.
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 
 #include "evaluator/evolution/evolution.hpp"
 
 namespace eros::evaluator {
 
-Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
-                                             const std::string& events_path) {
+EvolutionSettings restart_settings(std::istream& events, const std::string& events_path) {
   const std::string checkpoint = checkpoint_path(events_path);
   auto refuse = [&](const std::string& why) {
     return std::runtime_error("no checkpoint '" + checkpoint + "' to resume from, and " + why + "; nothing was changed");
@@ -16,8 +16,8 @@ Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& mode
   std::vector<nlohmann::json> run_events;
   bool finished_generations = false;
   try {
-    read_events(events_path, [&](const nlohmann::json& event) {
-      const std::string kind = event.is_object() ? event.value("event", std::string()) : std::string();
+    read_events(events, events_path, [&](const nlohmann::json& event) {
+      const std::string kind = string_field(event, "event");
       finished_generations = finished_generations || kind == "generation" || kind == "done";
       if (kind == "run") run_events.push_back(event);
     });
@@ -35,16 +35,24 @@ Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& mode
       if (run_events[r].at("settings") != run_events.front().at("settings") ||
           run_events[r].at("seed").get<std::string>() != std::to_string(settings.seed + r))
         throw refuse("its run events disagree");
-    // Killed in generation 0, before the first checkpoint: the same settings start it again,
-    // and as the evolution is deterministic the finished file is an unbroken run's.
-    Evolution evolution(model, pool, settings, events_path);
-    evolution.restarted_ = true;
-    return evolution;
+    return settings;
   } catch (const nlohmann::json::exception& e) {
     throw refuse(std::string("its run event is not usable: ") + e.what());
   } catch (const std::invalid_argument& e) {
     throw refuse(std::string("its run event is not usable: ") + e.what());
   }
+}
+
+Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
+                                             const std::string& events_path) {
+  std::ifstream events(events_path, std::ios::binary);
+  if (!events)
+    throw std::runtime_error("no checkpoint '" + checkpoint_path(events_path) + "' to resume from, and the events file '" +
+                             events_path + "' cannot be read; nothing was changed");
+  // As the evolution is deterministic, the same settings started again finish as an unbroken run.
+  Evolution evolution(model, pool, restart_settings(events, events_path), events_path);
+  evolution.restarted_ = true;
+  return evolution;
 }
 
 Evolution Evolution::resume(const robot_model::RobotModel& model, EvaluationPool& pool, const std::string& events_path) {

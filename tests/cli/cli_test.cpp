@@ -356,6 +356,14 @@ TEST_CASE("eros eval --from replays a run's best with the run's own settings", "
     CHECK(r.exit_code == 2);
     CHECK_THAT(r.err, Catch::Contains(says));
   }
+  // Fields of the wrong type are lines of another run, not a crash (found by fuzzing: a
+  // run_id that is an object ended eros with an uncaught exception).
+  const std::string odd = dir.file("odd.jsonl");
+  std::ofstream(odd) << R"({"event": "run", "run_id": {"a": 1}, "settings": {"episode": {}}})" "\n"
+                     << R"({"event": 5, "run_id": 0, "generation": "1"})" "\n";
+  const Run odd_run = run("eval --from " + odd);
+  CHECK(odd_run.exit_code == 2);
+  CHECK_THAT(odd_run.err, Catch::Contains("no run event for run 0"));
 }
 
 TEST_CASE("eros eval --sls on traces the 12 gains and the network's error per tick", "[e2e]") {

@@ -185,4 +185,9 @@ TEST_CASE("resume: a run stopped in generation 0, before any checkpoint, starts 
   CHECK_THROWS_WITH(evaluator::Evolution::resume(test::eros_model(), pool, whole),
                     Catch::Contains("has finished generations") && Catch::Contains("nothing was changed"));
   CHECK(bytes_of(whole) == before);
+  // An event kind that is not a string is no run event (found by fuzzing: it ended eros with
+  // an uncaught exception).
+  write(whole, R"({"event": 5, "run_id": 0})" "\n" R"({"event": ["run"], "settings": {}})" "\n");
+  CHECK_THROWS_WITH(evaluator::Evolution::resume(test::eros_model(), pool, whole),
+                    Catch::Contains("holds no run event") && Catch::Contains("nothing was changed"));
 }
