@@ -111,6 +111,14 @@ if(EROS_PYTHON)
                    ${PROJECT_SOURCE_DIR}/results/command/command_walker.json --eros $<TARGET_FILE:eros>
                    --seeds 1 --seed 97000 --threads 2 --require)
   set_tests_properties(command_check PROPERTIES LABELS e2e)
+  # The soak tools on short runs (the long ones are docs/failures.md's): every answer right.
+  add_test(NAME soak_server_short
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/soak_server.py --eros $<TARGET_FILE:eros>
+                   --minutes 0.5 --clients 16 --sample-s 1 --memory-bar-pct 0 --require)
+  add_test(NAME soak_evolve_short
+           COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/soak_evolve.py --eros $<TARGET_FILE:eros>
+                   --evaluations 3000 --seconds 0.2 --sample-s 0.2 --check 5 --memory-bar-pct 0 --require)
+  set_tests_properties(soak_server_short soak_evolve_short PROPERTIES LABELS "e2e;slow")
   # The eros package's client against the binary (and eros.paper's genome against eval's default).
   add_test(NAME client_check
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/client_check.py $<TARGET_FILE:eros>)
