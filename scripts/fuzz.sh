@@ -3,9 +3,10 @@
 # fuzzes each for SECONDS (default 60), starting from its corpus in tests/fuzz/corpus/NAME
 # (copied: the repository's corpus stays as it is): the server's requests (request_parser),
 # episode settings (settings), evolve configs (config), checkpoints (checkpoint), genome and
-# events files of `eros eval` (genome_source). A crash, leak or hang leaves its input in
-# build-fuzz/ and exits non-zero. Each target's last line of statistics (runs, corpus) is
-# printed.
+# events files of `eval --from` and `evolve --resume` (genome_source); and, in Python, the
+# viewer's trace reader (trace: tests/fuzz/trace_reader_fuzz.py, no libFuzzer). A crash, leak
+# or hang leaves its input in build-fuzz/ and exits non-zero. Each target's last line of
+# statistics (runs, corpus) is printed.
 #   scripts/fuzz.sh [SECONDS] [NAME...]       (default: every target)
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -13,14 +14,22 @@ eros_usage "$0" "$@"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(request_parser settings config checkpoint genome_source)
+[ ${#targets[@]} -gt 0 ] || targets=(request_parser settings config checkpoint genome_source trace)
+native=()
+for name in "${targets[@]}"; do [ "$name" = trace ] || native+=("$name"); done
 eros_install_packages
 eros_install_packages clang libclang-rt-14-dev
 dir="$EROS_ROOT/build-fuzz"
 CXX=clang++ cmake -S "$EROS_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEROS_FUZZ=ON -DEROS_BUILD_TESTS=OFF >/dev/null
-cmake --build "$dir" $(printf -- '--target fuzz_%s ' "${targets[@]}") -j "$(nproc)"
+[ ${#native[@]} -eq 0 ] || cmake --build "$dir" $(printf -- '--target fuzz_%s ' "${native[@]}") -j "$(nproc)"
 cd "$dir"
 for name in "${targets[@]}"; do
+  if [ "$name" = trace ]; then
+    echo "fuzz: trace for ${seconds} s"
+    /usr/bin/python3 "$EROS_ROOT/tests/fuzz/trace_reader_fuzz.py" --seconds "$seconds" --workers "$(nproc)" \
+      --findings "$dir/trace-findings" || { echo "fuzz: trace found a failure; its input is in $dir/trace-findings" >&2; exit 1; }
+    continue
+  fi
   dict="$EROS_ROOT/tests/fuzz/readers.dict"
   [ "$name" = request_parser ] && dict="$EROS_ROOT/tests/fuzz/request.dict"
   rm -rf "corpus/$name"

@@ -111,6 +111,8 @@ if(EROS_PYTHON)
                    ${PROJECT_SOURCE_DIR}/results/command/command_walker.json --eros $<TARGET_FILE:eros>
                    --seeds 1 --seed 97000 --threads 2 --require)
   set_tests_properties(command_check PROPERTIES LABELS e2e)
+  # The viewer's trace reader on what its fuzzing found.
+  add_test(NAME trace_reader_check COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/scripts/trace_reader_check.py)
   # The soak tools on short runs (the long ones are docs/failures.md's): every answer right.
   add_test(NAME soak_server_short
            COMMAND ${EROS_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/soak_server.py --eros $<TARGET_FILE:eros>

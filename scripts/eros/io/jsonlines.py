@@ -8,7 +8,11 @@ def read_json_lines(path, growing=False):
     that is not JSON raises ValueError (path:line), except, with growing=True, the last
     line: one the writer has not finished yet is left out."""
     with open(path, encoding="utf-8") as f:
-        lines = f.readlines()
+        return parse_json_lines(f.readlines(), path, growing)
+
+
+def parse_json_lines(lines, path, growing=False):
+    """read_json_lines's reading of LINES, the lines of the file PATH (named in messages)."""
     out = []
     for number, line in enumerate(lines, 1):
         if not line.strip():

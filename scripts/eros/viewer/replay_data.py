@@ -4,12 +4,13 @@ the page's frame rate, numbers rounded) that replay.js's ErosReplay takes."""
 import math
 import os
 
-from eros.io.trace import TraceError, parse_trace
+from eros.io.trace import TraceError, parse_trace, parse_trace_bytes
 from eros.viewer.errors import ViewerError
 
 TRACE_SCHEMA = 2
 DATA_FORMAT = "eros-replay"
 DATA_VERSION = 1
+MAX_TIME_S = 1e6  # no episode is longer (eros: 600 s); bounds the frame arithmetic
 
 
 # --- the trace ---------------------------------------------------------------------------------
@@ -23,12 +24,23 @@ def load_trace(path):
         header, ticks, result = parse_trace(path)
     except TraceError as e:
         raise ViewerError(str(e)) from None
-    check_trace(path, header, ticks)
+    check_trace(path, header, ticks, result)
     return header, ticks, result
 
 
-def check_trace(path, header, ticks):
-    """ViewerError unless the header and ticks carry what the replay draws."""
+def trace_from_bytes(data, path):
+    """load_trace of a trace's bytes (the file PATH's, named in the messages)."""
+    try:
+        header, ticks, result = parse_trace_bytes(data, path)
+    except TraceError as e:
+        raise ViewerError(str(e)) from None
+    check_trace(path, header, ticks, result)
+    return header, ticks, result
+
+
+def check_trace(path, header, ticks, result=None):
+    """ViewerError unless the header, ticks and result carry what the replay, the dashboard and
+    the animation read, each of the type they read it as."""
     if not isinstance(header, dict):
         raise ViewerError(f"{path}: not an eros trace (no trace_header line)")
     schema = header.get("schema")
@@ -40,43 +52,71 @@ def check_trace(path, header, ticks):
                           f"has): re-run `eros eval ... --trace {path}` with this eros to record them")
     links, shapes = header.get("links"), header.get("link_shapes")
     if (not isinstance(links, list) or not links or not isinstance(shapes, list) or len(shapes) != len(links)
-            or any(not isinstance(entry, dict) or entry.get("name") != name for entry, name in zip(shapes, links))):
+            or any(not isinstance(entry, dict) or entry.get("name") != name or not isinstance(entry.get("shapes", []), list)
+                   for entry, name in zip(shapes, links))):
         raise ViewerError(f"{path}: the header's links and link_shapes do not match")
-    for shape_list in shapes:
-        for shape in shape_list.get("shapes", []) if isinstance(shape_list, dict) else [None]:
-            if not isinstance(shape, dict) or shape.get("kind") not in ("box", "sphere"):
-                raise ViewerError(f"{path}: link_shapes holds a shape that is neither a box nor a sphere: {shape!r}")
-    for sensor in header.get("sole_sensors", []):
-        if not (isinstance(sensor, dict) and isinstance(sensor.get("link"), int) and 0 <= sensor["link"] < len(links)
+    for shape in (shape for entry in shapes for shape in entry.get("shapes", [])):
+        if not _shape(shape):
+            raise ViewerError(f"{path}: link_shapes holds a shape that is not a box (size_m) or a sphere (radius_m) "
+                              f"with its centre_m: {shape!r}")
+    sensors = header.get("sole_sensors", [])
+    if not isinstance(sensors, list):
+        raise ViewerError(f"{path}: sole_sensors is not a list")
+    for sensor in sensors:
+        if not (isinstance(sensor, dict) and _integer(sensor.get("link")) and 0 <= sensor["link"] < len(links)
                 and _numbers(sensor.get("position_m"), 3)):
             raise ViewerError(f"{path}: a sole sensor names no link of the header: {sensor!r}")
-    sensors = len(header.get("sole_sensors", []))
+    task = header.get("task")
+    if task is not None and not isinstance(task, dict):
+        raise ViewerError(f"{path}: the header's task is not an object")
     for number, tick in enumerate(ticks, 2):
         where = f"{path}:{number}"
         if not isinstance(tick, dict):
             raise ViewerError(f"{where}: a tick that is not a JSON object")
-        if not isinstance(tick.get("t"), (int, float)):
-            raise ViewerError(f"{where}: a tick without its time t")
+        if not _numbers([tick.get("t")], 1) or not 0 <= tick["t"] <= MAX_TIME_S:
+            raise ViewerError(f"{where}: a tick without its time t in [0, {MAX_TIME_S:g}] s")
         poses = tick.get("link_poses")
         if not isinstance(poses, list) or len(poses) != len(links) or not all(_numbers(p, 7) for p in poses):
             raise ViewerError(f"{where}: link_poses is not {len(links)} poses [x, y, z, qx, qy, qz, qw] "
                               "(a diverged simulation?)")
-        if not _numbers(tick.get("sole_force_n"), sensors):
-            raise ViewerError(f"{where}: sole_force_n is not {sensors} numbers")
+        if not _numbers(tick.get("sole_force_n"), len(sensors)):
+            raise ViewerError(f"{where}: sole_force_n is not {len(sensors)} numbers")
         if not _numbers(tick.get("torso_position_m"), 3) or not _numbers(
                 [tick.get("torso_pitch_rad"), tick.get("torso_roll_rad")], 2):
             raise ViewerError(f"{where}: no torso position, pitch and roll")
+        if "reference_m" in tick and not _numbers(tick["reference_m"], 2):
+            raise ViewerError(f"{where}: reference_m is not [x, y] in metres")
     terrain = header.get("terrain")
-    if terrain is not None:
-        heights = _flat_heights(terrain)
-        try:
-            ok = (int(terrain["columns"]) >= 2 and int(terrain["rows"]) >= 2 and heights is not None
-                  and len(heights) == int(terrain["columns"]) * int(terrain["rows"])
-                  and _numbers([terrain["cell_m"], terrain["origin_x_m"], terrain["origin_y_m"]], 3))
-        except (KeyError, TypeError, ValueError):
-            ok = False
-        if not ok:
-            raise ViewerError(f"{path}: the header's terrain is not columns x rows heights with cell_m and origin")
+    if terrain is not None and not (
+            isinstance(terrain, dict) and _integer(terrain.get("columns")) and _integer(terrain.get("rows"))
+            and terrain["columns"] >= 2 and terrain["rows"] >= 2
+            and _numbers([terrain.get("cell_m"), terrain.get("origin_x_m"), terrain.get("origin_y_m")], 3)
+            and terrain["cell_m"] > 0 and _flat_heights(terrain) is not None
+            and len(_flat_heights(terrain)) == terrain["columns"] * terrain["rows"]):
+        raise ViewerError(f"{path}: the header's terrain is not columns x rows heights with cell_m and origin")
+    if result is not None and not _result(result):
+        raise ViewerError(f"{path}: the trace_result line is not an eros result (fitness, fell, fall_time_s, "
+                          "distance_m of the wrong types)")
+
+
+def _shape(shape):
+    if not isinstance(shape, dict) or not _numbers(shape.get("centre_m", [0, 0, 0]), 3):
+        return False
+    if shape.get("kind") == "box":
+        return _numbers(shape.get("size_m"), 3)
+    return shape.get("kind") == "sphere" and _numbers([shape.get("radius_m")], 1)
+
+
+def _result(result):
+    fitness = result.get("fitness", {})
+    return (isinstance(fitness, dict) and all(_numbers([result[k]], 1) or result[k] is None
+                                              for k in ("fall_time_s", "distance_m") if k in result)
+            and (_numbers([fitness["total"]], 1) or fitness["total"] is None if "total" in fitness else True)
+            and isinstance(result.get("fell", False), bool))
+
+
+def _integer(value):
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def _numbers(values, count):
@@ -90,6 +130,8 @@ def _flat_heights(terrain):
     if not isinstance(heights, list):
         return None
     if heights and isinstance(heights[0], list):
+        if not all(isinstance(row, list) for row in heights):
+            return None
         heights = [h for row in heights for h in row]
     return heights if _numbers(heights, len(heights)) else None
 
@@ -113,6 +155,9 @@ def decimate(ticks, fps):
         if next_t is None or t >= next_t - 1e-9:
             kept.append(tick)
             next_t = (t if next_t is None else next_t) + period
+            gap = (t + 1e-9 - next_t) // period
+            if gap > 1000:  # a long gap between ticks: jumped, not walked a period at a time
+                next_t += gap * period
             while next_t <= t + 1e-9:
                 next_t += period
     if kept[-1] is not ticks[-1]:
