@@ -45,12 +45,15 @@ EvolutionSettings restart_settings(std::istream& events, const std::string& even
 
 Evolution Evolution::restart_from_run_events(const robot_model::RobotModel& model, EvaluationPool& pool,
                                              const std::string& events_path) {
-  std::ifstream events(events_path, std::ios::binary);
-  if (!events)
-    throw std::runtime_error("no checkpoint '" + checkpoint_path(events_path) + "' to resume from, and the events file '" +
-                             events_path + "' cannot be read; nothing was changed");
+  const EvolutionSettings settings = [&] {  // the file read and closed before the run takes it over
+    std::ifstream events(events_path, std::ios::binary);
+    if (!events)
+      throw std::runtime_error("no checkpoint '" + checkpoint_path(events_path) + "' to resume from, and the events file '" +
+                               events_path + "' cannot be read; nothing was changed");
+    return restart_settings(events, events_path);
+  }();
   // As the evolution is deterministic, the same settings started again finish as an unbroken run.
-  Evolution evolution(model, pool, restart_settings(events, events_path), events_path);
+  Evolution evolution(model, pool, settings, events_path);
   evolution.restarted_ = true;
   return evolution;
 }
