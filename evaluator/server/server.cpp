@@ -93,16 +93,15 @@ const ServerSettings& checked(const ServerSettings& s) {
 }  // namespace
 
 Server::Server(const robot_model::RobotModel& model, const ServerSettings& settings, const std::atomic<bool>* terminate)
-    : model_(model),
-      settings_(checked(settings)),
+    : settings_(checked(settings)),
       problem_(settings_.episode.genes),
       terminate_(terminate),
       own_pool_(std::make_unique<EvaluationPool>(model, settings_.threads)),
       pool_(*own_pool_) {}
 
-Server::Server(const robot_model::RobotModel& model, const ServerSettings& settings, EvaluationPool& pool,
+Server::Server(const robot_model::RobotModel& /*model: the pool's*/, const ServerSettings& settings, EvaluationPool& pool,
                const std::atomic<bool>* terminate)
-    : model_(model), settings_(checked(settings)), problem_(settings_.episode.genes), terminate_(terminate), pool_(pool) {}
+    : settings_(checked(settings)), problem_(settings_.episode.genes), terminate_(terminate), pool_(pool) {}
 
 bool Server::check_terminate() {
   // A signal applies once, even after a shutdown request began (it may ask to cancel).

@@ -38,7 +38,8 @@ class Server {
   /// it is true (set asynchronously, e.g. by a signal handler) the server shuts down.
   Server(const robot_model::RobotModel& model, const ServerSettings& settings,
          const std::atomic<bool>* terminate = nullptr);
-  /// The same on a pool of the caller's (the pool on MPI, say; settings.threads is unused).
+  /// The same on a pool of the caller's (the pool on MPI, say; settings.threads is unused),
+  /// which holds the model: `model` is the pool's.
   Server(const robot_model::RobotModel& model, const ServerSettings& settings, EvaluationPool& pool,
          const std::atomic<bool>* terminate = nullptr);
   Server(const Server&) = delete;
@@ -70,7 +71,6 @@ class Server {
   bool write(Session& session, const nlohmann::json& message);
   void handle(Session& session, const std::string& line);  ///< one request line
 
-  const robot_model::RobotModel& model_;
   ServerSettings settings_;
   WalkingProblem problem_;
   const std::atomic<bool>* terminate_;
