@@ -8,6 +8,12 @@ function(eros_fuzz_target name)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+  # The same entry point without libFuzzer and sanitizers, replaying a corpus (replay_main.cpp).
+  string(REPLACE "fuzz_" "replay_" replay ${name})
+  add_executable(${replay} replay_main.cpp ${FUZZ_SOURCES})
+  target_include_directories(${replay} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${replay} PRIVATE ${FUZZ_LIBRARIES})
+  set_target_properties(${replay} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
 endfunction()
 
 eros_fuzz_target(fuzz_request_parser SOURCES request_parser_fuzz.cpp LIBRARIES eros_server)
