@@ -69,3 +69,25 @@ def drift(samples, key, warm_fraction=(0.1, 0.2), late_fraction=0.1):
     return {"warm": warm_median, "late": late_median, "min": min(s[key] for s in timed),
             "max": max(s[key] for s in timed),
             "change_pct": round(100.0 * (late_median - warm_median) / warm_median, 2) if warm_median else 0.0}
+
+
+def add_soak_arguments(ap):
+    """The options both soaks take: --sample-s, --json, --memory-bar-pct, --require."""
+    ap.add_argument("--sample-s", type=float, default=10.0, help="seconds between samples (default 10)")
+    ap.add_argument("--json", help="the summary, also written here")
+    ap.add_argument("--memory-bar-pct", type=float, default=5.0,
+                    help="--require's bar on the memory's change, warm to late (default 5; 0: not judged, for a short "
+                         "run whose memory is still warming up)")
+    ap.add_argument("--require", action="store_true", help="exit 1 unless every check passed")
+
+
+def report(summary, args, ok):
+    """Prints the summary (and writes it to --json); the exit code: 1 with --require when a check
+    failed, the memory's included (--memory-bar-pct)."""
+    ok = ok and (args.memory_bar_pct == 0 or abs(summary["rss_kb"]["change_pct"]) <= args.memory_bar_pct)
+    text = json.dumps(summary, indent=1)
+    print(text)
+    if args.json:
+        with open(args.json, "w") as f:
+            f.write(text + "\n")
+    return 0 if ok or not args.require else 1

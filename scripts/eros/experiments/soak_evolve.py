@@ -21,7 +21,7 @@ import sys
 import tempfile
 
 from eros.client import add_eros_argument, require_eros, run_eval
-from eros.experiments.soak import Sampler, drift
+from eros.experiments.soak import add_soak_arguments, drift, report, Sampler
 
 POPULATION, OFFSPRING = 100, 10
 
@@ -65,14 +65,9 @@ def main(argv=None):
     ap.add_argument("--evaluations", type=int, default=100000)
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--seconds", type=float, default=0.5, help="episode length")
-    ap.add_argument("--sample-s", type=float, default=10.0)
     ap.add_argument("--check", type=int, default=20, help="evaluations walked again by eros eval")
     ap.add_argument("--out", help="folder for the events, config and samples (default: a temporary one)")
-    ap.add_argument("--json", help="the summary, also written here")
-    ap.add_argument("--memory-bar-pct", type=float, default=5.0,
-                    help="--require's bar on the memory's change, warm to late (default 5; 0: not judged, for a short "
-                         "run whose memory is still warming up)")
-    ap.add_argument("--require", action="store_true")
+    add_soak_arguments(ap)
     args = ap.parse_args(argv)
     require_eros(args.eros, "soak_evolve")
     try:
@@ -111,15 +106,10 @@ def main(argv=None):
                "events_bytes": os.path.getsize(events), "wall_s": sampler.samples[-1]["t_s"] if sampler.samples else 0,
                "rss_kb": drift(sampler.samples, "rss_kb"), "fds": drift(sampler.samples, "fds"),
                "threads_during": drift(sampler.samples, "threads"), "folder": folder}
-    text = json.dumps(summary, indent=1)
-    print(text)
-    if args.json:
-        with open(args.json, "w") as f:
-            f.write(text + "\n")
-    ok = (exit_code == 0 and not complaints and not disagree and (args.memory_bar_pct == 0 or abs(summary["rss_kb"]["change_pct"]) <= args.memory_bar_pct)
+    ok = (exit_code == 0 and not complaints and not disagree
           and summary["fds"]["max"] - summary["fds"]["min"] <= 1
           and summary["threads_during"]["max"] - summary["threads_during"]["min"] <= 1)
-    return 0 if ok or not args.require else 1
+    return report(summary, args, ok)
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ import threading
 import time
 
 from eros.client import add_eros_argument, require_eros, run_eval
-from eros.experiments.soak import Sampler, drift
+from eros.experiments.soak import add_soak_arguments, drift, report, Sampler
 from eros.paper import PAPER_BEST_GENOME
 
 MAX_LINE_BYTES = 65536
@@ -198,14 +198,9 @@ def main(argv=None):
     ap.add_argument("--clients", type=int, default=16)
     ap.add_argument("--threads", type=int, default=1, help="the server's worker threads")
     ap.add_argument("--seconds", type=float, default=0.5, help="episode length of the good batches")
-    ap.add_argument("--sample-s", type=float, default=10.0)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--log", help="the samples as JSON lines")
-    ap.add_argument("--json", help="the summary, also written here")
-    ap.add_argument("--memory-bar-pct", type=float, default=5.0,
-                    help="--require's bar on the memory's change, warm to late (default 5; 0: not judged, for a short "
-                         "run whose memory is still warming up)")
-    ap.add_argument("--require", action="store_true")
+    add_soak_arguments(ap)
     args = ap.parse_args(argv)
     require_eros(args.eros, "soak_server")
     if args.minutes <= 0 or not 1 <= args.clients <= 16 or args.threads < 1 or args.sample_s <= 0:
@@ -236,14 +231,9 @@ def main(argv=None):
                "requests": counts, "wrong": len(wrong), "wrong_first": wrong[:10], "server_exit": exit_code,
                "idle": idle, "after_clients": after, "rss_kb": drift(sampler.samples, "rss_kb"),
                "fds": drift(sampler.samples, "fds"), "threads_during": drift(sampler.samples, "threads")}
-    text = json.dumps(summary, indent=1)
-    print(text)
-    if args.json:
-        with open(args.json, "w") as f:
-            f.write(text + "\n")
-    ok = (not wrong and exit_code == 0 and (args.memory_bar_pct == 0 or abs(summary["rss_kb"]["change_pct"]) <= args.memory_bar_pct)
+    ok = (not wrong and exit_code == 0
           and after["fds"] == idle["fds"] and after["threads"] == idle["threads"])
-    return 0 if ok or not args.require else 1
+    return report(summary, args, ok)
 
 
 if __name__ == "__main__":
