@@ -11,8 +11,8 @@ again by `eros eval`: the same numbers, bit for bit.
 
 Prints a JSON summary; --require exits 1 unless eros exited 0, the events are whole, every
 checked evaluation agrees, and the memory's late median is within --memory-bar-pct of its
-warm median, and descriptors and threads vary by at most one once started (after the first
-10 % of the run)."""
+warm median, and the late medians of descriptors and threads are no higher than their warm
+ones."""
 import argparse
 import json
 import os
@@ -107,11 +107,10 @@ def main(argv=None):
                "events_bytes": os.path.getsize(events), "wall_s": sampler.samples[-1]["t_s"] if sampler.samples else 0,
                "rss_kb": drift(sampler.samples, "rss_kb"), "fds": drift(sampler.samples, "fds"),
                "threads_during": drift(sampler.samples, "threads"), "folder": folder}
-    # Descriptors and threads judged once started (the first 10 %: the pool and the files opening).
-    steady = [s for s in sampler.samples if s["t_s"] >= 0.1 * sampler.samples[-1]["t_s"]]
-    spread = {key: max(s[key] for s in steady) - min(s[key] for s in steady) for key in ("fds", "threads")}
-    summary["spread_once_started"] = spread
-    ok = exit_code == 0 and not complaints and not disagree and spread["fds"] <= 1 and spread["threads"] <= 1
+    # Descriptors and threads by their medians, warm against late: a checkpoint's temporary file
+    # open at a sample is not a leak, a count that creeps up is.
+    ok = (exit_code == 0 and not complaints and not disagree and summary["fds"]["late"] <= summary["fds"]["warm"]
+          and summary["threads_during"]["late"] <= summary["threads_during"]["warm"])
     return report(summary, args, ok)
 
 
