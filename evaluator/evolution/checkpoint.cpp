@@ -107,8 +107,7 @@ Checkpoint checkpoint_from_json(const nlohmann::json& checkpoint) {
     if (std::string(runs[r]->algorithm()) != to_string(settings.algorithm))
       throw refuse("run " + std::to_string(r) + " is of algorithm " + runs[r]->algorithm() + ", the evolution's is " +
                    to_string(settings.algorithm));
-    if (runs[r]->to_json().at("settings") != optimiser_settings(settings) ||
-        runs[r]->bounds().lower != problem.bounds().lower || runs[r]->bounds().upper != problem.bounds().upper)
+    if (runs[r]->to_json().at("settings") != optimiser_settings(settings))  // its bounds were compared above
       throw refuse("run " + std::to_string(r) + " has other GA settings or gene bounds than the evolution's");
   }
   for (const auto& run : checkpoint.at("details")) {
