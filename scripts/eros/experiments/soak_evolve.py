@@ -6,7 +6,7 @@ generation and its checkpoint) and --check of its evaluations, drawn at random, 
 again by `eros eval`: the same numbers, bit for bit.
 
     scripts/soak_evolve.py [--eros build/eros] [--evaluations 100000] [--threads 1]
-        [--seconds 0.5] [--sample-s 10] [--check 20] [--out DIR] [--json FILE]
+        [--seconds 2] [--sample-s 10] [--check 20] [--out DIR] [--json FILE]
         [--memory-bar-pct 5] [--require]
 
 Prints a JSON summary; --require exits 1 unless eros exited 0, the events are whole, every
@@ -65,7 +65,8 @@ def main(argv=None):
     add_eros_argument(ap)
     ap.add_argument("--evaluations", type=int, default=100000)
     ap.add_argument("--threads", type=int, default=1)
-    ap.add_argument("--seconds", type=float, default=0.5, help="episode length")
+    ap.add_argument("--seconds", type=float, default=2.0,
+                    help="episode length (default 2: long enough for genomes to differ)")
     ap.add_argument("--check", type=int, default=20, help="evaluations walked again by eros eval")
     ap.add_argument("--out", help="folder for the events, config and samples (default: a temporary one)")
     add_soak_arguments(ap)
