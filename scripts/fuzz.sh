@@ -15,13 +15,13 @@ seconds="${1:-60}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(request_parser settings config checkpoint genome_source trace)
-native=()
-for name in "${targets[@]}"; do [ "$name" = trace ] || native+=("$name"); done
+build=()  # each libFuzzer target and its replay_NAME (tests/fuzz/replay_main.cpp), so both stay built
+for name in "${targets[@]}"; do [ "$name" = trace ] || build+=(--target "fuzz_$name" --target "replay_$name"); done
 eros_install_packages
 eros_install_packages clang libclang-rt-14-dev
 dir="$EROS_ROOT/build-fuzz"
 CXX=clang++ cmake -S "$EROS_ROOT" -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEROS_FUZZ=ON -DEROS_BUILD_TESTS=OFF >/dev/null
-[ ${#native[@]} -eq 0 ] || cmake --build "$dir" $(printf -- '--target fuzz_%s ' "${native[@]}") -j "$(nproc)"
+[ ${#build[@]} -eq 0 ] || cmake --build "$dir" "${build[@]}" -j "$(nproc)"
 cd "$dir"
 for name in "${targets[@]}"; do
   if [ "$name" = trace ]; then

@@ -5,7 +5,9 @@
 //   build-fuzz/fuzz/replay_NAME CORPUS_DIR [PASSES, default 50]
 
 #include <cstddef>
+#include <charconv>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -31,6 +33,15 @@ int main(int argc, char** argv) {
     std::cerr << "usage: " << argv[0] << " CORPUS_DIR [PASSES]\n";
     return 2;
   }
+  int passes = 50;
+  if (argc == 3) {
+    const char* end = argv[2] + std::strlen(argv[2]);
+    const auto [at, error_code] = std::from_chars(argv[2], end, passes);
+    if (error_code != std::errc() || at != end || passes < 1) {
+      std::cerr << argv[0] << ": PASSES '" << argv[2] << "' is not a whole number above 0\n";
+      return 2;
+    }
+  }
   std::vector<std::string> inputs;
   std::error_code error;
   for (const auto& entry : std::filesystem::directory_iterator(argv[1], error)) {
@@ -41,7 +52,6 @@ int main(int argc, char** argv) {
     std::cerr << argv[0] << ": no inputs in '" << argv[1] << "'\n";
     return 2;
   }
-  const int passes = argc == 3 ? std::stoi(argv[2]) : 50;
   for (int pass = 1; pass <= passes; ++pass) {
     for (const std::string& input : inputs)
       LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());

@@ -105,7 +105,7 @@ def main(argv=None):
     summary = {"evaluations": len(evaluations), "generations": generations, "threads": args.threads,
                "episode_s": args.seconds, "exit": exit_code, "complaints": complaints,
                "checked": min(args.check, len(evaluations)), "disagree": disagree,
-               "events_bytes": os.path.getsize(events), "wall_s": sampler.samples[-1]["t_s"] if sampler.samples else 0,
+               "events_bytes": os.path.getsize(events), "wall_s": sampler.samples[-1]["t_s"],
                "rss_kb": drift(sampler.samples, "rss_kb"), "fds": drift(sampler.samples, "fds"),
                "threads_during": drift(sampler.samples, "threads"), "folder": folder}
     # Descriptors and threads by their medians, warm against late: a checkpoint's temporary file

@@ -205,7 +205,10 @@ def main(argv=None):
     require_eros(args.eros, "soak_server")
     if args.minutes <= 0 or not 1 <= args.clients <= 16 or args.threads < 1 or args.sample_s <= 0:
         sys.exit("soak_server: --minutes and --sample-s must be above 0, --clients in [1, 16], --threads at least 1")
-    log = open(args.log, "w") if args.log else None
+    try:
+        log = open(args.log, "w") if args.log else None
+    except OSError as e:
+        sys.exit(f"soak_server: cannot write --log {args.log}: {e.strerror}")
     references = [(g, answer_of(run_eval(args.eros, g, seconds=args.seconds))) for g in reference_genomes(args.seed)]
     server = subprocess.Popen([args.eros, "serve", "--listen", "0", "--threads", str(args.threads), "--max-clients",
                                str(args.clients), "--max-line-bytes", str(MAX_LINE_BYTES)], stdout=subprocess.PIPE)
@@ -221,6 +224,8 @@ def main(argv=None):
             t.join()
         time.sleep(3)  # the server notices the closed connections
         after = sampler.take("after")
+    if log is not None:  # the sampler has stopped: every sample is written
+        log.close()
     exit_code = shut_down(server, port)
     counts = {}
     for c in clients:

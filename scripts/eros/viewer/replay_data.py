@@ -20,25 +20,24 @@ def load_trace(path):
     with link shapes, every tick with its link poses. ViewerError otherwise."""
     if os.path.isdir(path):
         raise ViewerError(f"{path} is a directory, not a trace")
-    try:
-        header, ticks, result = parse_trace(path)
-    except TraceError as e:
-        raise ViewerError(str(e)) from None
-    check_trace(path, header, ticks, result)
-    return header, ticks, result
+    return _checked(path, parse_trace, path)
 
 
 def trace_from_bytes(data, path):
     """load_trace of a trace's bytes (the file PATH's, named in the messages)."""
+    return _checked(path, parse_trace_bytes, data, path)
+
+
+def _checked(path, parse, *args):
     try:
-        header, ticks, result = parse_trace_bytes(data, path)
+        header, ticks, result = parse(*args)
     except TraceError as e:
         raise ViewerError(str(e)) from None
     check_trace(path, header, ticks, result)
     return header, ticks, result
 
 
-def check_trace(path, header, ticks, result=None):
+def check_trace(path, header, ticks, result):
     """ViewerError unless the header, ticks and result carry what the replay, the dashboard and
     the animation read, each of the type they read it as."""
     if not isinstance(header, dict):
@@ -87,12 +86,7 @@ def check_trace(path, header, ticks, result=None):
         if "reference_m" in tick and not _numbers(tick["reference_m"], 2):
             raise ViewerError(f"{where}: reference_m is not [x, y] in metres")
     terrain = header.get("terrain")
-    if terrain is not None and not (
-            isinstance(terrain, dict) and _integer(terrain.get("columns")) and _integer(terrain.get("rows"))
-            and terrain["columns"] >= 2 and terrain["rows"] >= 2
-            and _numbers([terrain.get("cell_m"), terrain.get("origin_x_m"), terrain.get("origin_y_m")], 3)
-            and terrain["cell_m"] > 0 and _flat_heights(terrain) is not None
-            and len(_flat_heights(terrain)) == terrain["columns"] * terrain["rows"]):
+    if terrain is not None and not _terrain(terrain):
         raise ViewerError(f"{path}: the header's terrain is not columns x rows heights with cell_m and origin")
     if result is not None and not _result(result):
         raise ViewerError(f"{path}: the trace_result line is not an eros result (fitness, fell, fall_time_s, "
@@ -107,12 +101,22 @@ def _shape(shape):
     return shape.get("kind") == "sphere" and _numbers([shape.get("radius_m")], 1)
 
 
+def _terrain(terrain):
+    if not (isinstance(terrain, dict) and _integer(terrain.get("columns")) and _integer(terrain.get("rows"))
+            and terrain["columns"] >= 2 and terrain["rows"] >= 2
+            and _numbers([terrain.get("cell_m"), terrain.get("origin_x_m"), terrain.get("origin_y_m")], 3)
+            and terrain["cell_m"] > 0):
+        return False
+    heights = _flat_heights(terrain)
+    return heights is not None and len(heights) == terrain["columns"] * terrain["rows"]
+
+
 def _result(result):
+    """The result's fields the viewers read: numbers or null, fell a bool (each may be absent)."""
     fitness = result.get("fitness", {})
-    return (isinstance(fitness, dict) and all(_numbers([result[k]], 1) or result[k] is None
-                                              for k in ("fall_time_s", "distance_m") if k in result)
-            and (_numbers([fitness["total"]], 1) or fitness["total"] is None if "total" in fitness else True)
-            and isinstance(result.get("fell", False), bool))
+    return (isinstance(fitness, dict) and isinstance(result.get("fell", False), bool)
+            and all(value is None or _numbers([value], 1)
+                    for value in (result.get("fall_time_s"), result.get("distance_m"), fitness.get("total"))))
 
 
 def _integer(value):
